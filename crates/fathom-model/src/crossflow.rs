@@ -1,0 +1,224 @@
+//! Cross-flow drag by strip theory.
+
+use nalgebra::Vector6;
+
+/// How the pitch moment of the block-shaped strip model is formed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CrossflowPitchSign {
+    /// As MSS `npsauv.m`: the moment integrand uses `(w_r + x q)`, while the heave force,
+    /// the drag magnitude and the cross-flow speed use `(w_r - x q)`.
+    #[default]
+    Mss,
+    /// The moment is the moment of the strip heave forces, `M = -integral(x dZ)`, so every
+    /// term uses the local heave velocity `(w_r - x q)`.
+    Consistent,
+}
+
+/// Geometry and coefficients of the block-shaped strip model of `npsauv.m`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BlockStrips {
+    /// Hull length L (m); stations run from -L/2 to L/2.
+    pub length: f64,
+    /// Number of intervals between stations (MSS: 10, so 11 stations).
+    pub intervals: usize,
+    /// Sway drag coefficient C_dy (-).
+    pub cd_y: f64,
+    /// Heave drag coefficient C_dz (-).
+    pub cd_z: f64,
+    /// Average height of the submerged body H_x (m).
+    pub height: f64,
+    /// Average width of the submerged body B_x (m).
+    pub width: f64,
+    /// Water density (kg/m^3).
+    pub rho: f64,
+    /// Added to the cross-flow speed to avoid 0/0 (m/s); MSS uses 1e-6.
+    pub eps: f64,
+    /// Sign convention of the pitch moment.
+    pub pitch_sign: CrossflowPitchSign,
+}
+
+/// Cross-flow drag `tau_crossflow` of a block-shaped hull by strip theory.
+///
+/// # Model
+/// At each station x_i (i = 0..n, spacing dx = L/n, each strip weighted by dx):
+/// local velocities `v_x = v_r + x r`, `w_x = w_r - x q`,
+/// `U_cf = sqrt(v_x^2 + w_x^2) + eps`, `d = C_dy H v_x^2 + C_dz B w_x^2`, and
+/// ```text
+/// C_y = sum dx d v_x / U_cf        C_z = sum dx d w_x / U_cf
+/// C_m = sum dx d w'_x / U_cf x     C_n = sum dx d v_x / U_cf x
+/// tau = rho/2 [0, -C_y, -C_z, 0, -C_m, -C_n]   (N, N m)
+/// ```
+/// with `w'_x = w_r + x q` (MSS) or `w'_x = -(w_r - x q)` (consistent).
+///
+/// # Source
+/// MSS `npsauv.m` ("Cross-flow drag assuming a block-shaped body and strip theory");
+/// [Fossen2021] Sec. 6.4.3.
+///
+/// # Deviation from source
+/// None by default. MSS weights 11 stations by L/10 (integration length 1.1 L), keeps it.
+/// [`CrossflowPitchSign::Consistent`] replaces the MSS pitch integrand, whose sign
+/// disagrees with its own heave force when both w_r and q are nonzero.
+pub fn block_strips(s: &BlockStrips, v_r: f64, w_r: f64, q: f64, r: f64) -> Vector6<f64> {
+    let dx = s.length / s.intervals as f64;
+    let (mut c_y, mut c_z, mut c_m, mut c_n) = (0.0, 0.0, 0.0, 0.0);
+    for i in 0..=s.intervals {
+        // Octave's range -L/2:dx:L/2 evaluates base + i*increment.
+        let x = -s.length / 2.0 + i as f64 * dx;
+        let v_x = v_r + x * r;
+        let w_x = w_r - x * q;
+        let u_cf = (v_x * v_x + w_x * w_x).sqrt() + s.eps;
+        let drag = s.cd_y * s.height * v_x * v_x + s.cd_z * s.width * w_x * w_x;
+        let w_m = match s.pitch_sign {
+            CrossflowPitchSign::Mss => w_r + x * q,
+            CrossflowPitchSign::Consistent => -w_x,
+        };
+        c_y += dx * drag * v_x / u_cf;
+        c_z += dx * drag * w_x / u_cf;
+        c_m += dx * drag * w_m / u_cf * x;
+        c_n += dx * drag * v_x / u_cf * x;
+    }
+    (s.rho / 2.0) * Vector6::new(0.0, -c_y, -c_z, 0.0, -c_m, -c_n)
+}
+
+/// Reynolds-number table of the 2D drag coefficient of a circular cylinder, `(Re, C_d)`.
+/// Source: MSS `HYDRO/cylinderDrag.m` (`CD_DATA`).
+const CYLINDER_CD: [(f64, f64); 28] = [
+    (10211.0405297256, 1.20769),
+    (15543.5423211490, 1.20369),
+    (24434.8681540938, 1.20823),
+    (35719.8807222993, 1.21060),
+    (60880.7508493947, 1.21093),
+    (86174.7436190610, 1.20901),
+    (118086.431856986, 1.21134),
+    (149262.255516420, 1.21148),
+    (214708.876786124, 1.21171),
+    (230940.445891927, 1.20109),
+    (271581.385758833, 1.16918),
+    (297098.185911873, 1.11163),
+    (325252.018159382, 1.00926),
+    (361942.848517458, 0.89411),
+    (409798.156149477, 0.70855),
+    (475302.392082697, 0.53155),
+    (524734.960427919, 0.40785),
+    (578921.928291835, 0.32683),
+    (638292.879987135, 0.28422),
+    (744046.366191920, 0.29711),
+    (853237.628592033, 0.32280),
+    (1068685.70450627, 0.38909),
+    (1393381.37138896, 0.47033),
+    (1831850.38455424, 0.53878),
+    (2258395.50114555, 0.58372),
+    (2899011.91287642, 0.62868),
+    (3663279.03082383, 0.64803),
+    (4937305.49552761, 0.67808),
+];
+
+/// Finite-length correction kappa(L/D) below the critical Reynolds number.
+/// Source: MSS `HYDRO/cylinderDrag.m` (`KAPPA_SUBCRITICAL_DATA`).
+const KAPPA_SUBCRITICAL: [(f64, f64); 7] = [
+    (2.0, 0.58),
+    (5.0, 0.62),
+    (10.0, 0.68),
+    (20.0, 0.74),
+    (40.0, 0.82),
+    (50.0, 0.87),
+    (100.0, 0.98),
+];
+
+/// Finite-length correction kappa(L/D) above the critical Reynolds number.
+/// Source: MSS `HYDRO/cylinderDrag.m` (`KAPPA_SUPERCRITICAL_DATA`).
+const KAPPA_SUPERCRITICAL: [(f64, f64); 7] = [
+    (2.0, 0.80),
+    (5.0, 0.80),
+    (10.0, 0.82),
+    (20.0, 0.90),
+    (40.0, 0.98),
+    (50.0, 0.99),
+    (100.0, 1.00),
+];
+
+/// The Reynolds number at which [`cylinder_cd_2d`] switches kappa tables (MSS: 2e5).
+pub const CYLINDER_CRITICAL_RE: f64 = 2e5;
+
+/// Linear interpolation in a table, clamped to the end values outside it (as MSS does with
+/// its explicit end checks around Octave's `interp1`).
+fn interp_clamped(table: &[(f64, f64)], x: f64) -> f64 {
+    let first = table[0];
+    let last = table[table.len() - 1];
+    if x < first.0 {
+        return first.1;
+    }
+    if x > last.0 {
+        return last.1;
+    }
+    // partition_point: first index whose abscissa is > x.
+    let hi = table
+        .partition_point(|&(xi, _)| xi <= x)
+        .min(table.len() - 1);
+    let lo = hi.saturating_sub(1);
+    let (x0, y0) = table[lo];
+    let (x1, y1) = table[hi];
+    // Octave interp1 'linear': s = (xi - x0)/(x1 - x0); yi = s*dy + y0.
+    ((x - x0) / (x1 - x0)) * (y1 - y0) + y0
+}
+
+/// Effective 2D cross-flow drag coefficient of a finite cylinder, `C_d(Re) kappa(L/D)`.
+///
+/// # Model
+/// `Re = sqrt(v_r^2 + w_r^2) L 1e6` (the hull length, not the diameter, and a kinematic
+/// viscosity of 1e-6 m^2/s); `C_d` by linear interpolation in the table; kappa from the
+/// subcritical table for `Re < 2e5`, else the supercritical one. The switch makes the drag
+/// discontinuous at `|(v_r, w_r)| = 2e5 / (L 1e6)`.
+///
+/// # Source
+/// MSS `HYDRO/cylinderDrag.m`; Hoerner (1965) fluid-dynamic drag data.
+pub fn cylinder_cd_2d(length: f64, diameter: f64, v_r: f64, w_r: f64) -> f64 {
+    let u_crossflow = (v_r * v_r + w_r * w_r).sqrt();
+    let re = u_crossflow * length * 1e6;
+    let cd = interp_clamped(&CYLINDER_CD, re);
+    let kappa = if re < CYLINDER_CRITICAL_RE {
+        interp_clamped(&KAPPA_SUBCRITICAL, length / diameter)
+    } else {
+        interp_clamped(&KAPPA_SUPERCRITICAL, length / diameter)
+    };
+    cd * kappa
+}
+
+/// Cross-flow drag of a slender hull of draft T by strip theory with 20 strips.
+///
+/// # Model
+/// With `C_d = cylinder_cd_2d(L, B, v_r, w_r)`, stations x from -L/2 to L/2 at dx = L/20,
+/// `U_h = |v_r + x r|(v_r + x r)`, `U_v = |w_r + x q|(w_r + x q)`:
+/// ```text
+/// Y = -sum rho/2 T C_d U_h dx       Z = -sum rho/2 T C_d U_v dx
+/// M = -sum rho/2 T C_d x U_v dx     N = -sum rho/2 T C_d x U_h dx
+/// ```
+/// (The stations are symmetric about 0, so `w_r + x q` here gives the same sums as the
+/// local heave velocity `w_r - x q` with the moment `-sum x dZ`.)
+///
+/// # Source
+/// MSS `LIBRARY/modeling/crossFlowDrag.m` with `drag_model = 'cylinder'`;
+/// [Fossen2021] Sec. 6.4.3.
+pub fn cylinder_strips(
+    length: f64,
+    breadth: f64,
+    draft: f64,
+    rho: f64,
+    nu_r: &Vector6<f64>,
+) -> Vector6<f64> {
+    let dx = length / 20.0;
+    let cd_2d = cylinder_cd_2d(length, breadth, nu_r[1], nu_r[2]);
+    let (v_r, w_r, q, r) = (nu_r[1], nu_r[2], nu_r[4], nu_r[5]);
+    let (mut y_h, mut z_h, mut m_h, mut n_h) = (0.0, 0.0, 0.0, 0.0);
+    for i in 0..=20 {
+        let x = -length / 2.0 + i as f64 * dx;
+        let u_h = (v_r + x * r).abs() * (v_r + x * r);
+        let u_v = (w_r + x * q).abs() * (w_r + x * q);
+        y_h -= 0.5 * rho * draft * cd_2d * u_h * dx;
+        z_h -= 0.5 * rho * draft * cd_2d * u_v * dx;
+        m_h -= 0.5 * rho * draft * cd_2d * x * u_v * dx;
+        n_h -= 0.5 * rho * draft * cd_2d * x * u_h * dx;
+    }
+    Vector6::new(0.0, y_h, z_h, 0.0, m_h, n_h)
+}
