@@ -1,2 +1,43 @@
 //! The `fathom` command-line interface.
-fn main() {}
+//!
+//! Exit codes: 0 success, 1 a run that failed, 2 bad input (arguments, files, values).
+
+mod eval;
+mod failure;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use crate::failure::Failure;
+
+/// fathom: a 6-DOF underwater-vehicle simulator that agrees with Fossen's MSS to round-off.
+#[derive(Debug, Parser)]
+#[command(name = "fathom", version, about, long_about = None)]
+#[command(after_help = "Examples:\n  \
+    fathom eval --vehicle nps-auv2 --input tests/reference/npsauv_xdot.csv > xdot.csv\n  \
+    fathom eval --vehicle remus100 --input states.csv --corrected\n\n\
+    Exit codes: 0 success, 1 the run failed, 2 bad input.")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    Eval(eval::EvalArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result: Result<(), Failure> = match cli.command {
+        Command::Eval(args) => eval::run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("error: {:#}", failure.error);
+            ExitCode::from(failure.code)
+        }
+    }
+}

@@ -1,1 +1,53 @@
-fn main() {}
+//! Speed of one model evaluation and one RK4 step (`cargo bench -p fathom-model`).
+//! Figures and the machine they were measured on: `docs/PERFORMANCE.md`.
+
+#![allow(missing_docs, reason = "criterion macros")]
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use fathom_model::integrators::rk4_step;
+use fathom_model::vehicles::nps_auv2::{NpsAuv2Command, NpsAuv2State};
+use fathom_model::vehicles::remus100::{Remus100Command, Remus100State};
+use fathom_model::{Current, ModelError, NpsAuv2, Remus100, Vehicle};
+
+fn nps_state() -> (NpsAuv2State, NpsAuv2Command) {
+    let mut x = NpsAuv2State::zeros();
+    let v = [
+        1.46, -0.17, -0.2, 0.17, -0.19, -0.02, -20.0, -27.0, 59.0, 0.15, -0.15, -0.5, -0.24, -0.08,
+        0.11, -0.01, 520.0,
+    ];
+    x.as_mut_slice().copy_from_slice(&v);
+    (x, NpsAuv2Command::new(0.2, 0.18, -0.3, 0.06, 545.0))
+}
+
+fn benches(c: &mut Criterion) {
+    let nps = NpsAuv2::default();
+    let remus = Remus100::default();
+    let current = Current {
+        speed: 0.3,
+        direction: 1.0,
+        vertical: 0.01,
+    };
+    let (x, u) = nps_state();
+    c.bench_function("nps_auv2_xdot", |b| {
+        b.iter(|| nps.xdot(black_box(&x), black_box(&u), black_box(&current)))
+    });
+    let mut xr = Remus100State::zeros();
+    xr.as_mut_slice().copy_from_slice(&[
+        1.4, -0.25, 0.17, -0.12, 0.14, -0.06, 2.1, 36.0, 89.0, -0.22, -0.28, 1.36,
+    ]);
+    let ur = Remus100Command::new(0.25, -0.28, 1320.0);
+    c.bench_function("remus100_xdot", |b| {
+        b.iter(|| remus.xdot(black_box(&xr), black_box(&ur), black_box(&current)))
+    });
+    c.bench_function("nps_auv2_rk4_step", |b| {
+        b.iter(|| {
+            let mut f = |_t: f64, x: &NpsAuv2State| nps.xdot(x, &u, &current);
+            rk4_step::<_, ModelError, _>(&mut f, 0.0, black_box(&x), 0.01)
+        })
+    });
+}
+
+criterion_group!(model, benches);
+criterion_main!(model);

@@ -10,7 +10,7 @@ use crate::coriolis::m2c;
 /// `C_A(nu_r) = m2c(M_A, nu_r)`, skew-symmetric.
 ///
 /// # Source
-/// [Fossen2021] Eq. 6.43; MSS `m2c.m`.
+/// \[Fossen2021\] Eq. 6.43; MSS `m2c.m`.
 pub fn c_a(m_a: &Matrix6<f64>, nu_r: &Vector6<f64>) -> Matrix6<f64> {
     m2c(m_a, nu_r)
 }
@@ -27,7 +27,7 @@ pub fn c_a(m_a: &Matrix6<f64>, nu_r: &Vector6<f64>) -> Matrix6<f64> {
 /// `I_x = 2/5 m b^2`, `I_y = 1/5 m (a^2 + b^2)` (kg, kg m^2).
 ///
 /// # Source
-/// [Fossen2021] Sec. 8.4.2 (Imlay 1961, Lamb 1932); MSS `imlay61.m`.
+/// \[Fossen2021\] Sec. 8.4.2 (Imlay 1961, Lamb 1932); MSS `imlay61.m`.
 pub fn imlay61(a: f64, b: f64, r44: f64, rho: f64) -> Matrix6<f64> {
     let m = 4.0 / 3.0 * std::f64::consts::PI * rho * a * b.powi(2);
     let i_x = (2.0 / 5.0) * m * b.powi(2);

@@ -12,7 +12,7 @@ use crate::kinematics::skew;
 /// Used for both `C_RB(nu)` (from `M_RB`) and `C_A(nu_r)` (from `M_A`).
 ///
 /// # Source
-/// [Fossen2021] Thm. 3.2, Eq. 3.46; MSS `m2c.m`.
+/// \[Fossen2021\] Thm. 3.2, Eq. 3.46; MSS `m2c.m`.
 pub fn m2c(m: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
     let ms = 0.5 * (m + m.transpose());
     let m11 = ms.fixed_view::<3, 3>(0, 0);

@@ -1,6 +1,7 @@
 //! Cross-flow drag by strip theory.
 
 use nalgebra::Vector6;
+use wide::f64x2;
 
 /// How the pitch moment of the block-shaped strip model is formed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -53,30 +54,99 @@ pub struct BlockStrips {
 ///
 /// # Source
 /// MSS `npsauv.m` ("Cross-flow drag assuming a block-shaped body and strip theory");
-/// [Fossen2021] Sec. 6.4.3.
+/// \[Fossen2021\] Sec. 6.4.3.
 ///
 /// # Deviation from source
 /// None by default. MSS weights 11 stations by L/10 (integration length 1.1 L), keeps it.
 /// [`CrossflowPitchSign::Consistent`] replaces the MSS pitch integrand, whose sign
 /// disagrees with its own heave force when both w_r and q are nonzero.
 pub fn block_strips(s: &BlockStrips, v_r: f64, w_r: f64, q: f64, r: f64) -> Vector6<f64> {
+    // The MSS grid (10 intervals) takes a fixed-size path that the compiler vectorises.
+    if s.intervals == 10 {
+        return block_strips_11(s, v_r, w_r, q, r);
+    }
+    block_strips_scalar(s, v_r, w_r, q, r)
+}
+
+/// [`block_strips`] for any number of intervals, one station at a time.
+fn block_strips_scalar(s: &BlockStrips, v_r: f64, w_r: f64, q: f64, r: f64) -> Vector6<f64> {
     let dx = s.length / s.intervals as f64;
     let (mut c_y, mut c_z, mut c_m, mut c_n) = (0.0, 0.0, 0.0, 0.0);
     for i in 0..=s.intervals {
         // Octave's range -L/2:dx:L/2 evaluates base + i*increment.
         let x = -s.length / 2.0 + i as f64 * dx;
-        let v_x = v_r + x * r;
-        let w_x = w_r - x * q;
-        let u_cf = (v_x * v_x + w_x * w_x).sqrt() + s.eps;
-        let drag = s.cd_y * s.height * v_x * v_x + s.cd_z * s.width * w_x * w_x;
+        let (k, v_x, w_x, w_m) = strip(s, x, v_r, w_r, q, r, dx);
+        c_y += k * v_x;
+        c_z += k * w_x;
+        c_m += k * w_m * x;
+        c_n += k * v_x * x;
+    }
+    (s.rho / 2.0) * Vector6::new(0.0, -c_y, -c_z, 0.0, -c_m, -c_n)
+}
+
+/// One strip at station x: `(dx d / U_cf, v_x, w_x, w'_x)`.
+#[inline(always)]
+fn strip(
+    s: &BlockStrips,
+    x: f64,
+    v_r: f64,
+    w_r: f64,
+    q: f64,
+    r: f64,
+    dx: f64,
+) -> (f64, f64, f64, f64) {
+    let v_x = v_r + x * r;
+    let w_x = w_r - x * q;
+    let u_cf = (v_x * v_x + w_x * w_x).sqrt() + s.eps;
+    let drag = s.cd_y * s.height * v_x * v_x + s.cd_z * s.width * w_x * w_x;
+    let w_m = match s.pitch_sign {
+        CrossflowPitchSign::Mss => w_r + x * q,
+        CrossflowPitchSign::Consistent => -w_x,
+    };
+    (dx * drag / u_cf, v_x, w_x, w_m)
+}
+
+/// [`block_strips`] for the 11 stations of MSS: the same IEEE operations on each strip and
+/// the same sums in the same order, with the square roots and divisions done two stations
+/// at a time (SSE2 lanes through `wide`), so the result is bit-identical to the scalar loop.
+fn block_strips_11(s: &BlockStrips, v_r: f64, w_r: f64, q: f64, r: f64) -> Vector6<f64> {
+    const N: usize = 11;
+    const PAIRS: usize = N.div_ceil(2);
+    let dx = s.length / (N - 1) as f64;
+    let mut x = [0.0; 2 * PAIRS];
+    let mut v_x = [0.0; 2 * PAIRS];
+    let mut w_x = [0.0; 2 * PAIRS];
+    let mut k = [0.0; 2 * PAIRS];
+    for i in 0..N {
+        x[i] = -s.length / 2.0 + i as f64 * dx;
+        v_x[i] = v_r + x[i] * r;
+        w_x[i] = w_r - x[i] * q;
+    }
+    // The padding lane has v_x = w_x = 0, so its k is 0 / eps = 0 and is never summed.
+    let (cy_h, cz_b) = (
+        f64x2::splat(s.cd_y * s.height),
+        f64x2::splat(s.cd_z * s.width),
+    );
+    let (eps, dx2) = (f64x2::splat(s.eps), f64x2::splat(dx));
+    for j in 0..PAIRS {
+        let v = f64x2::new([v_x[2 * j], v_x[2 * j + 1]]);
+        let w = f64x2::new([w_x[2 * j], w_x[2 * j + 1]]);
+        let u_cf = (v * v + w * w).sqrt() + eps;
+        let drag = cy_h * v * v + cz_b * w * w;
+        let kj = (dx2 * drag / u_cf).to_array();
+        k[2 * j] = kj[0];
+        k[2 * j + 1] = kj[1];
+    }
+    let (mut c_y, mut c_z, mut c_m, mut c_n) = (0.0, 0.0, 0.0, 0.0);
+    for i in 0..N {
         let w_m = match s.pitch_sign {
-            CrossflowPitchSign::Mss => w_r + x * q,
-            CrossflowPitchSign::Consistent => -w_x,
+            CrossflowPitchSign::Mss => w_r + x[i] * q,
+            CrossflowPitchSign::Consistent => -w_x[i],
         };
-        c_y += dx * drag * v_x / u_cf;
-        c_z += dx * drag * w_x / u_cf;
-        c_m += dx * drag * w_m / u_cf * x;
-        c_n += dx * drag * v_x / u_cf * x;
+        c_y += k[i] * v_x[i];
+        c_z += k[i] * w_x[i];
+        c_m += k[i] * w_m * x[i];
+        c_n += k[i] * v_x[i] * x[i];
     }
     (s.rho / 2.0) * Vector6::new(0.0, -c_y, -c_z, 0.0, -c_m, -c_n)
 }
@@ -199,7 +269,7 @@ pub fn cylinder_cd_2d(length: f64, diameter: f64, v_r: f64, w_r: f64) -> f64 {
 ///
 /// # Source
 /// MSS `LIBRARY/modeling/crossFlowDrag.m` with `drag_model = 'cylinder'`;
-/// [Fossen2021] Sec. 6.4.3.
+/// \[Fossen2021\] Sec. 6.4.3.
 pub fn cylinder_strips(
     length: f64,
     breadth: f64,
@@ -221,4 +291,43 @@ pub fn cylinder_strips(
         n_h -= 0.5 * rho * draft * cd_2d * x * u_h * dx;
     }
     Vector6::new(0.0, y_h, z_h, 0.0, m_h, n_h)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn packed_strip_sum_is_bit_identical_to_the_scalar_loop() {
+        for pitch_sign in [CrossflowPitchSign::Mss, CrossflowPitchSign::Consistent] {
+            let s = BlockStrips {
+                length: 5.3,
+                intervals: 10,
+                cd_y: 0.5,
+                cd_z: 0.6,
+                height: 0.53,
+                width: 0.53,
+                rho: 1025.0,
+                eps: 1e-6,
+                pitch_sign,
+            };
+            for k in 0..200 {
+                let t = k as f64;
+                let (v, w, q, r) = (
+                    0.3 * t.sin(),
+                    0.2 * (1.3 * t).cos(),
+                    0.1 * (0.7 * t).sin(),
+                    0.1 * (2.1 * t).cos(),
+                );
+                let a = block_strips_11(&s, v, w, q, r);
+                let b = block_strips_scalar(&s, v, w, q, r);
+                assert!(
+                    a.iter()
+                        .zip(b.iter())
+                        .all(|(x, y)| x.to_bits() == y.to_bits()),
+                    "{a} vs {b}"
+                );
+            }
+        }
+    }
 }

@@ -2,7 +2,7 @@
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::kinematics::rzyx;
+use crate::kinematics::EulerTrig;
 
 /// A constant ocean current: horizontal speed and direction in NED, plus a vertical part.
 ///
@@ -46,20 +46,23 @@ impl Current {
         self.speed == 0.0 && self.vertical == 0.0
     }
 
-    /// Current velocity in the body frame `nu_c = [u_c v_c w_c 0 0 0]` and its time
+    /// Current velocity in the body frame, for the attitude whose sines and cosines are
+    /// `trig` (and yaw angle `psi`, rad), `nu_c = [u_c v_c w_c 0 0 0]` and its time
     /// derivative `nu_c_dot` seen from the rotating body.
     ///
     /// # Source
     /// MSS `npsauv.m` and `remus100.m` ("Ocean currents expressed in BODY");
-    /// [Fossen2021] Sec. 10.3 (Eq. 10.11-10.12) for the full form.
+    /// \[Fossen2021\] Sec. 10.3 (Eq. 10.11-10.12) for the full form.
     pub fn body(
         &self,
         frame: CurrentFrame,
-        phi: f64,
-        theta: f64,
+        trig: &EulerTrig,
         psi: f64,
         omega_b: &Vector3<f64>,
     ) -> (Vector6<f64>, Vector6<f64>) {
+        if self.is_none() {
+            return (Vector6::zeros(), Vector6::zeros());
+        }
         match frame {
             CurrentFrame::Mss => {
                 let u_c = self.speed * (self.direction - psi).cos();
@@ -76,7 +79,7 @@ impl Current {
                     self.speed * self.direction.sin(),
                     self.vertical,
                 );
-                let nu_c = rzyx(phi, theta, psi).transpose() * v_n;
+                let nu_c = trig.rotation().transpose() * v_n;
                 let d = nu_c.cross(omega_b);
                 (
                     Vector6::new(nu_c.x, nu_c.y, nu_c.z, 0.0, 0.0, 0.0),

@@ -26,7 +26,7 @@ pub struct DampingTimeConstants {
 /// W in N, z in m.
 ///
 /// # Source
-/// [Fossen2021] Sec. 6.4 (Eq. 6.73-6.74); MSS `Dmtrx.m`.
+/// \[Fossen2021\] Sec. 6.4 (Eq. 6.73-6.74); MSS `Dmtrx.m`.
 pub fn linear_damping(
     tc: &DampingTimeConstants,
     m: &Matrix6<f64>,
@@ -54,7 +54,7 @@ pub fn linear_damping(
 /// force is dissipative: `nu_r^T D_n nu_r >= 0`.
 ///
 /// # Source
-/// [Fossen2021] Eq. 6.66 (diagonal form).
+/// \[Fossen2021\] Eq. 6.66 (diagonal form).
 pub fn quadratic_damping(d: &Vector6<f64>, nu_r: &Vector6<f64>) -> Vector6<f64> {
     d.component_mul(&nu_r.map(|x| x.abs()).component_mul(nu_r))
 }

@@ -18,10 +18,101 @@ pub const EULER_SINGULARITY_COS_THETA: f64 = 1e-6;
 /// `S(a) = [0 -a3 a2; a3 0 -a1; -a2 a1 0]`
 ///
 /// # Source
-/// [Fossen2021] Eq. 2.10; MSS `Smtrx.m`.
+/// \[Fossen2021\] Eq. 2.10; MSS `Smtrx.m`.
 #[inline]
 pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
+}
+
+/// The sines and cosines of the Euler angles, computed once and shared by `R_zyx`,
+/// `T_zyx` and the restoring forces in a model evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EulerTrig {
+    /// Pitch angle theta (rad), kept for the singularity message.
+    pub theta: f64,
+    /// sin(phi)
+    pub sphi: f64,
+    /// cos(phi)
+    pub cphi: f64,
+    /// sin(theta)
+    pub sth: f64,
+    /// cos(theta)
+    pub cth: f64,
+    /// sin(psi)
+    pub spsi: f64,
+    /// cos(psi)
+    pub cpsi: f64,
+}
+
+impl EulerTrig {
+    /// Sines and cosines of `(phi, theta, psi)` (rad).
+    #[inline]
+    pub fn new(phi: f64, theta: f64, psi: f64) -> Self {
+        let (sphi, cphi) = phi.sin_cos();
+        let (sth, cth) = theta.sin_cos();
+        let (spsi, cpsi) = psi.sin_cos();
+        Self {
+            theta,
+            sphi,
+            cphi,
+            sth,
+            cth,
+            spsi,
+            cpsi,
+        }
+    }
+
+    /// `R_zyx`, see [`rzyx`].
+    #[inline]
+    pub fn rotation(&self) -> Matrix3<f64> {
+        let Self {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            spsi,
+            cpsi,
+            ..
+        } = *self;
+        Matrix3::new(
+            cpsi * cth,
+            -spsi * cphi + cpsi * sth * sphi,
+            spsi * sphi + cpsi * cphi * sth,
+            spsi * cth,
+            cpsi * cphi + sphi * sth * spsi,
+            -cpsi * sphi + sth * spsi * cphi,
+            -sth,
+            cth * sphi,
+            cth * cphi,
+        )
+    }
+
+    /// `T_zyx`, see [`tzyx`].
+    #[inline]
+    pub fn rate_transform(&self) -> Result<Matrix3<f64>, ModelError> {
+        let Self {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            ..
+        } = *self;
+        check_euler(self.theta, cth)?;
+        // One division: the entries differ from MSS's `x / cth` by at most 1 ulp.
+        let inv_cth = 1.0 / cth;
+        let tth = sth * inv_cth;
+        Ok(Matrix3::new(
+            1.0,
+            sphi * tth,
+            cphi * tth,
+            0.0,
+            cphi,
+            -sphi,
+            0.0,
+            sphi * inv_cth,
+            cphi * inv_cth,
+        ))
+    }
 }
 
 /// Rotation matrix `R_zyx(phi, theta, psi)` from body to NED (the seed paper's `J1`).
@@ -30,23 +121,10 @@ pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
 /// `R = R_z(psi) R_y(theta) R_x(phi)`, entries as in seed eq. 6.
 ///
 /// # Source
-/// [Fossen2021] Eq. 2.18; seed eq. 6; MSS `Rzyx.m`.
+/// \[Fossen2021\] Eq. 2.18; seed eq. 6; MSS `Rzyx.m`.
 #[inline]
 pub fn rzyx(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
-    let (sphi, cphi) = phi.sin_cos();
-    let (sth, cth) = theta.sin_cos();
-    let (spsi, cpsi) = psi.sin_cos();
-    Matrix3::new(
-        cpsi * cth,
-        -spsi * cphi + cpsi * sth * sphi,
-        spsi * sphi + cpsi * cphi * sth,
-        spsi * cth,
-        cpsi * cphi + sphi * sth * spsi,
-        -cpsi * sphi + sth * spsi * cphi,
-        -sth,
-        cth * sphi,
-        cth * cphi,
-    )
+    EulerTrig::new(phi, theta, psi).rotation()
 }
 
 /// Euler-angle rate transform `T_zyx(phi, theta)` with `[phi_dot theta_dot psi_dot] = T nu_2`
@@ -56,27 +134,14 @@ pub fn rzyx(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
 /// `T = [1 sphi tth  cphi tth; 0 cphi -sphi; 0 sphi/cth cphi/cth]`
 ///
 /// # Source
-/// [Fossen2021] Eq. 2.28; MSS `Tzyx.m`.
+/// \[Fossen2021\] Eq. 2.28; MSS `Tzyx.m`.
 ///
 /// # Deviation from source
 /// Seed eq. 6 prints the (2,3) entry as `-sin(psi)`; that is a typo for `-sin(phi)`, used here.
 /// MSS refuses only `cos(theta) == 0`; this returns [`ModelError::EulerSingularity`] once
 /// `|cos(theta)| < EULER_SINGULARITY_COS_THETA`.
 pub fn tzyx(phi: f64, theta: f64) -> Result<Matrix3<f64>, ModelError> {
-    let (sphi, cphi) = phi.sin_cos();
-    let (sth, cth) = theta.sin_cos();
-    check_euler(theta, cth)?;
-    Ok(Matrix3::new(
-        1.0,
-        sphi * sth / cth,
-        cphi * sth / cth,
-        0.0,
-        cphi,
-        -sphi,
-        0.0,
-        sphi / cth,
-        cphi / cth,
-    ))
+    EulerTrig::new(phi, theta, 0.0).rate_transform()
 }
 
 fn check_euler(theta: f64, cth: f64) -> Result<(), ModelError> {
@@ -93,7 +158,7 @@ fn check_euler(theta: f64, cth: f64) -> Result<(), ModelError> {
 /// `J(eta) = diag(R_zyx, T_zyx)`, the 6x6 kinematic transform of seed eq. 5-6.
 ///
 /// # Source
-/// [Fossen2021] Eq. 2.40; seed eq. 5-6; MSS `eulerang.m`.
+/// \[Fossen2021\] Eq. 2.40; seed eq. 5-6; MSS `eulerang.m`.
 pub fn j_matrix(eta: &Eta) -> Result<Matrix6<f64>, ModelError> {
     let mut j = Matrix6::zeros();
     j.fixed_view_mut::<3, 3>(0, 0)
@@ -109,13 +174,17 @@ pub fn j_matrix(eta: &Eta) -> Result<Matrix6<f64>, ModelError> {
 /// `p_dot_n = R_zyx(Theta) nu_1`, `Theta_dot = T_zyx(Theta) nu_2`
 ///
 /// # Source
-/// [Fossen2021] Eq. 2.40; seed eq. 5; MSS `eulerang.m` times `x(1:6)`.
+/// \[Fossen2021\] Eq. 2.40; seed eq. 5; MSS `eulerang.m` times `x(1:6)`.
 #[inline]
 pub fn eta_dot(eta: &Eta, nu: &Nu) -> Result<Vector6<f64>, ModelError> {
-    let r = rzyx(eta.phi(), eta.theta(), eta.psi());
-    let t = tzyx(eta.phi(), eta.theta())?;
-    let p = r * nu.linear();
-    let th = t * nu.angular();
+    eta_dot_trig(&EulerTrig::new(eta.phi(), eta.theta(), eta.psi()), nu)
+}
+
+/// [`eta_dot`] with the sines and cosines already computed.
+#[inline]
+pub fn eta_dot_trig(trig: &EulerTrig, nu: &Nu) -> Result<Vector6<f64>, ModelError> {
+    let p = trig.rotation() * nu.linear();
+    let th = trig.rate_transform()? * nu.angular();
     Ok(Vector6::new(p.x, p.y, p.z, th.x, th.y, th.z))
 }
 
@@ -126,7 +195,7 @@ pub mod quaternion {
     /// Rotation matrix `R(q)` of a unit quaternion `q = [eta eps1 eps2 eps3]` (scalar first).
     ///
     /// # Source
-    /// [Fossen2021] Eq. 2.72.
+    /// \[Fossen2021\] Eq. 2.72.
     pub fn rquat(q: &Vector4<f64>) -> Matrix3<f64> {
         let uq = UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3]));
         *uq.to_rotation_matrix().matrix()
@@ -138,7 +207,7 @@ pub mod quaternion {
     /// `T(q) = 1/2 [-eps^T; eta I_3 + S(eps)]`
     ///
     /// # Source
-    /// [Fossen2021] Eq. 2.78.
+    /// \[Fossen2021\] Eq. 2.78.
     pub fn tquat(q: &Vector4<f64>) -> Matrix4x3<f64> {
         let (eta, e1, e2, e3) = (q[0], q[1], q[2], q[3]);
         0.5 * Matrix4x3::new(-e1, -e2, -e3, eta, -e3, e2, e3, eta, -e1, -e2, e1, eta)

@@ -5,7 +5,7 @@
 //! restoring forces), two vehicles behind one [`Vehicle`] trait, and the integrators that
 //! step them. It does no I/O and never prints.
 //!
-//! Conventions (SNAME 1950, [Fossen2021]): NED earth frame, body frame x forward,
+//! Conventions (SNAME 1950, \[Fossen2021\]): NED earth frame, body frame x forward,
 //! y starboard, z down; `nu = [u v w p q r]`, `eta = [x y z phi theta psi]`; SI units and
 //! radians everywhere. Propeller speeds carry their unit in the name (`n_rpm`).
 //!

@@ -10,7 +10,7 @@ use nalgebra::Vector6;
 /// alpha in rad).
 ///
 /// # Source
-/// [Fossen2021] Sec. 8.4.4 (Beard and McLain 2012); MSS `coeffLiftDrag.m` with `sigma = 0`
+/// \[Fossen2021\] Sec. 8.4.4 (Beard and McLain 2012); MSS `coeffLiftDrag.m` with `sigma = 0`
 /// (no stall blending).
 pub fn coeff_lift_drag(span: f64, area: f64, cd_0: f64, alpha: f64) -> (f64, f64) {
     let e = 0.3;
@@ -28,7 +28,7 @@ pub fn coeff_lift_drag(span: f64, area: f64, cd_0: f64, alpha: f64) -> (f64, f64
 /// `tau = [cos(alpha)(-F_D) - sin(alpha)(-F_L), 0, sin(alpha)(-F_D) + cos(alpha)(-F_L), 0, 0, 0]`.
 ///
 /// # Source
-/// [Fossen2021] Eq. 8.60-8.61; MSS `forceLiftDrag.m`.
+/// \[Fossen2021\] Eq. 8.60-8.61; MSS `forceLiftDrag.m`.
 pub fn force_lift_drag(
     span: f64,
     area: f64,

@@ -16,7 +16,7 @@ use nalgebra::{Vector3, Vector6};
 /// ```
 ///
 /// # Source
-/// [Fossen2021] Eq. 4.6; MSS `gvect.m` (and `gRvect.m`, which is the same through R_zyx).
+/// \[Fossen2021\] Eq. 4.6; MSS `gvect.m` (and `gRvect.m`, which is the same through R_zyx).
 pub fn g_eta(
     w_weight: f64,
     b_buoyancy: f64,
@@ -27,6 +27,22 @@ pub fn g_eta(
 ) -> Vector6<f64> {
     let (sth, cth) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
+    g_eta_trig(w_weight, b_buoyancy, sphi, cphi, sth, cth, r_bg, r_bb)
+}
+
+/// [`g_eta`] with the sines and cosines of phi and theta already computed.
+#[expect(clippy::too_many_arguments, reason = "the symbols of Eq. 4.6")]
+#[inline]
+pub fn g_eta_trig(
+    w_weight: f64,
+    b_buoyancy: f64,
+    sphi: f64,
+    cphi: f64,
+    sth: f64,
+    cth: f64,
+    r_bg: &Vector3<f64>,
+    r_bb: &Vector3<f64>,
+) -> Vector6<f64> {
     let (w, b) = (w_weight, b_buoyancy);
     let xw = r_bg.x * w - r_bb.x * b;
     let yw = r_bg.y * w - r_bb.y * b;
@@ -48,7 +64,7 @@ pub fn g_eta(
 /// (Somigliana's formula).
 ///
 /// # Source
-/// MSS `INS/functions/gravity.m`; [Fossen2021] Sec. 14.
+/// MSS `INS/functions/gravity.m`; \[Fossen2021\] Sec. 14.
 pub fn gravity_wgs84(mu: f64) -> f64 {
     let s2 = mu.sin().powi(2);
     9.7803253359 * (1.0 + 0.001931850400 * s2) / (1.0 - 0.006694384442 * s2).sqrt()

@@ -11,7 +11,7 @@ use crate::kinematics::skew;
 /// `H(r) = [I_3 S(r)^T; 0 I_3]`, and `H(r)^-1 = H(-r)`.
 ///
 /// # Source
-/// [Fossen2021] Eq. 3.29; MSS `Hmtrx.m`.
+/// \[Fossen2021\] Eq. 3.29; MSS `Hmtrx.m`.
 pub fn hmtrx(r: &Vector3<f64>) -> Matrix6<f64> {
     let mut h = Matrix6::identity();
     h.fixed_view_mut::<3, 3>(0, 3)
@@ -26,7 +26,7 @@ pub fn hmtrx(r: &Vector3<f64>) -> Matrix6<f64> {
 /// I_b in kg m^2 (inertia dyadic about CO).
 ///
 /// # Source
-/// [Fossen2021] Eq. 3.44; MSS `npsauv.m` (`MRB`), which passes the inertia about CO.
+/// \[Fossen2021\] Eq. 3.44; MSS `npsauv.m` (`MRB`), which passes the inertia about CO.
 pub fn m_rb(m: f64, r_bg: &Vector3<f64>, i_b: &Matrix3<f64>) -> Matrix6<f64> {
     let s = skew(r_bg);
     let mut mrb = Matrix6::zeros();
@@ -45,7 +45,7 @@ pub fn m_rb(m: f64, r_bg: &Vector3<f64>, i_b: &Matrix3<f64>) -> Matrix6<f64> {
 /// `I_b = I_g - m S(r_bg)^2` (parallel-axes theorem).
 ///
 /// # Source
-/// [Fossen2021] Eq. 3.45; MSS `spheroid.m`.
+/// \[Fossen2021\] Eq. 3.45; MSS `spheroid.m`.
 pub fn m_rb_from_cg(m: f64, r_bg: &Vector3<f64>, i_g: &Matrix3<f64>) -> Matrix6<f64> {
     let h = hmtrx(r_bg);
     let mut m_cg = Matrix6::zeros();
@@ -62,7 +62,7 @@ pub fn m_rb_from_cg(m: f64, r_bg: &Vector3<f64>, i_g: &Matrix3<f64>) -> Matrix6<
 /// `nu^T C_RB nu = 0` (C_RB does no work).
 ///
 /// # Source
-/// [Fossen2021] Eq. 3.63 (linear-velocity-independent form); MSS `spheroid.m`.
+/// \[Fossen2021\] Eq. 3.63 (linear-velocity-independent form); MSS `spheroid.m`.
 pub fn c_rb_from_cg(
     m: f64,
     r_bg: &Vector3<f64>,

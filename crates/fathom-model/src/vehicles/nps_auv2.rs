@@ -4,14 +4,14 @@
 //! The equations and every number follow MSS `CRAFT/AUV/models/npsauv.m` (MIT licence,
 //! blob `d875dd0d`), which this port reproduces to round-off; see `docs/MODEL.md`.
 
-use nalgebra::{LU, Matrix3, Matrix6, SVector, U6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::actuator::{first_order_rate, sat};
 use crate::crossflow::{BlockStrips, CrossflowPitchSign, block_strips};
 use crate::current::CurrentFrame;
-use crate::kinematics::eta_dot;
-use crate::restoring::g_eta;
+use crate::kinematics::{EulerTrig, eta_dot_trig};
+use crate::restoring::g_eta_trig;
 use crate::rigid_body::m_rb;
 use crate::vehicle::check_finite;
 use crate::vehicles::matlab_sign;
@@ -27,10 +27,10 @@ pub type NpsAuv2Command = SVector<f64, 5>;
 pub const ACTUATOR_OFFSET: usize = 12;
 
 /// Parameters of the NPS AUV II: geometry, mass, actuators and the nondimensional
-/// hydrodynamic derivatives (prime system, [Fossen2021] App. D.2, scaled by L and rho).
+/// hydrodynamic derivatives (prime system, \[Fossen2021\] App. D.2, scaled by L and rho).
 ///
 /// Every default is the value of MSS `npsauv.m`, which takes them from
-/// [HealeyLienard1993]. Scene files override any field by its name.
+/// \[HealeyLienard1993\]. Scene files override any field by its name.
 #[expect(non_snake_case, reason = "SNAME notation")]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -442,7 +442,7 @@ impl NpsAuv2Params {
         Vector3::new(self.x_b, self.y_b, self.z_b)
     }
 
-    /// Prime-system scale `1/2 rho L^k` (k = 2..5), [Fossen2021] App. D.2.
+    /// Prime-system scale `1/2 rho L^k` (k = 2..5), \[Fossen2021\] App. D.2.
     fn half_rho_l(&self, k: i32) -> f64 {
         0.5 * self.rho * self.length.powi(k)
     }
@@ -454,7 +454,7 @@ impl NpsAuv2Params {
     /// `I_g = [I_x -I_xy -I_xz; -I_xy I_y -I_yz; -I_xz -I_yz I_z]`.
     ///
     /// # Source
-    /// [Fossen2021] Eq. 3.44; MSS `npsauv.m` (`MRB`).
+    /// \[Fossen2021\] Eq. 3.44; MSS `npsauv.m` (`MRB`).
     pub fn m_rb(&self) -> Matrix6<f64> {
         let i_g = Matrix3::new(
             self.i_x, -self.i_xy, -self.i_xz, -self.i_xy, self.i_y, -self.i_yz, -self.i_xz,
@@ -471,7 +471,7 @@ impl NpsAuv2Params {
     /// K_vdot, K_pdot, K_rdot, M_wdot, M_qdot, N_vdot, N_pdot, N_rdot).
     ///
     /// # Source
-    /// [Fossen2021] App. D.2; MSS `npsauv.m` (`MA`).
+    /// \[Fossen2021\] App. D.2; MSS `npsauv.m` (`MA`).
     pub fn m_a(&self) -> Matrix6<f64> {
         #[rustfmt::skip]
         let a = Matrix6::new(
@@ -515,7 +515,8 @@ pub struct NpsAuv2 {
     params: NpsAuv2Params,
     corrections: NpsAuv2Corrections,
     m: Matrix6<f64>,
-    m_lu: LU<f64, U6, U6>,
+    /// M^-1, formed once: the mass matrix is constant.
+    m_inv: Matrix6<f64>,
     strips: BlockStrips,
     // Prime-system scales 1/2 rho L^k, and the nondimensional mass m' = m / (1/2 rho L^3).
     r2: f64,
@@ -523,6 +524,14 @@ pub struct NpsAuv2 {
     r4: f64,
     r5: f64,
     m_prime: f64,
+    /// m' x_g / L, m' y_g / L, m' z_g / L (the nondimensional CG terms of X_h).
+    m_xg_l: f64,
+    m_yg_l: f64,
+    m_zg_l: f64,
+    /// m = W/g (kg).
+    mass: f64,
+    /// The constant denominator `sqrt(C_t1 + 1) - 1 + eps_prop` of epsilon.
+    eps_den: f64,
 }
 
 impl Default for NpsAuv2 {
@@ -565,12 +574,12 @@ impl NpsAuv2 {
             });
         }
         let m = params.m_rb() + params.m_a();
-        let m_lu = m.lu();
-        if !m_lu.is_invertible() || !m.iter().all(|v| v.is_finite()) {
-            return Err(ModelError::SingularMassMatrix {
+        let m_inv = m
+            .try_inverse()
+            .filter(|inv| inv.iter().all(|v| v.is_finite()))
+            .ok_or(ModelError::SingularMassMatrix {
                 vehicle: Self::NAME,
-            });
-        }
+            })?;
         let strips = BlockStrips {
             length: params.length,
             intervals: params.crossflow_intervals,
@@ -583,16 +592,24 @@ impl NpsAuv2 {
             pitch_sign: corrections.crossflow_pitch_sign,
         };
         let r3 = params.half_rho_l(3);
+        let m_prime = params.mass() / r3;
+        let l = params.length;
+        let c_t1 = params.prop_thrust * l * l / 2.0;
         Ok(Self {
             r2: params.half_rho_l(2),
             r3,
             r4: params.half_rho_l(4),
             r5: params.half_rho_l(5),
-            m_prime: params.mass() / r3,
+            m_prime,
+            m_xg_l: m_prime * params.x_g / l,
+            m_yg_l: m_prime * params.y_g / l,
+            m_zg_l: m_prime * params.z_g / l,
+            mass: params.mass(),
+            eps_den: (c_t1 + 1.0).sqrt() - 1.0 + params.eps_prop,
             params,
             corrections,
             m,
-            m_lu,
+            m_inv,
             strips,
         })
     }
@@ -633,7 +650,7 @@ impl NpsAuv2 {
     /// `epsilon = -1 + sign(n_p)/sign(u + eps) (sqrt(C_t + 1) - 1)/(sqrt(C_t1 + 1) - 1 + eps)`.
     ///
     /// # Source
-    /// [HealeyLienard1993]; MSS `npsauv.m`.
+    /// \[HealeyLienard1993\]; MSS `npsauv.m`.
     ///
     /// # Deviation from source
     /// MSS uses the absolute surge speed `u` here while the force uses `u_r^2`; kept.
@@ -645,7 +662,6 @@ impl NpsAuv2 {
         let x_prop = p.prop_cd0 * (prop.abs() * prop - 1.0);
         let l2 = p.length * p.length;
         let c_t = p.prop_thrust * l2 * prop.abs() * prop / 2.0;
-        let c_t1 = p.prop_thrust * l2 / 2.0;
         if c_t + 1.0 < 0.0 {
             return Err(ModelError::OutsideValidity {
                 vehicle: Self::NAME,
@@ -654,9 +670,9 @@ impl NpsAuv2 {
                 valid: "reverse thrust small enough that C_t > -1 (sqrt(C_t + 1) real)",
             });
         }
+        // sign(n)/sign(u + eps) = sign(n) sign(u + eps): u > 0 was checked, so the divisor is 1.
         let epsilon = -1.0
-            + matlab_sign(n_p) / matlab_sign(u + eps) * ((c_t + 1.0).sqrt() - 1.0)
-                / ((c_t1 + 1.0).sqrt() - 1.0 + eps);
+            + matlab_sign(n_p) * matlab_sign(u + eps) * ((c_t + 1.0).sqrt() - 1.0) / self.eps_den;
         Ok((x_prop, epsilon))
     }
 }
@@ -688,10 +704,10 @@ impl Vehicle for NpsAuv2 {
     /// The rigid-body Coriolis terms are part of `X_h .. N_h` and use the relative
     /// velocities, as in MSS; the damping, lift and wake terms are Healey and Lienard's
     /// polynomial in the prime system; `tau_crossflow` is [`block_strips`];
-    /// `g(eta)` is [`g_eta`].
+    /// `g(eta)` is [`crate::restoring::g_eta`].
     ///
     /// # Source
-    /// [HealeyLienard1993]; MSS `npsauv.m`, line by line.
+    /// \[HealeyLienard1993\]; MSS `npsauv.m`, line by line.
     ///
     /// # Deviation from source
     /// Returns [`ModelError::OutsideValidity`] for `u <= 0` (MSS divides by u and returns
@@ -718,10 +734,10 @@ impl Vehicle for NpsAuv2 {
         }
 
         // Ocean current in BODY and its time derivative (MSS npsauv.m).
+        let trig = EulerTrig::new(eta.phi(), eta.theta(), eta.psi());
         let (nu_c, nu_c_dot) = current.body(
             self.corrections.current_frame,
-            eta.phi(),
-            eta.theta(),
+            &trig,
             eta.psi(),
             &nu.angular(),
         );
@@ -749,10 +765,11 @@ impl Vehicle for NpsAuv2 {
         let n_p = n_rpm / 60.0 * 2.0 * std::f64::consts::PI; // rad/s
 
         let (r2, r3, r4, r5, m) = (self.r2, self.r3, self.r4, self.r5, self.m_prime);
-        let (x_g, y_g, z_g, l) = (p.x_g, p.y_g, p.z_g, p.length);
-        let mass = p.mass();
+        let (x_g, y_g, z_g) = (p.x_g, p.y_g, p.z_g);
+        let mass = self.mass;
+        let (m_xg_l, m_yg_l, m_zg_l) = (self.m_xg_l, self.m_yg_l, self.m_zg_l);
 
-        // Control forces and moments, [HealeyLienard1993] via MSS npsauv.m (tau1..tau6).
+        // Control forces and moments, \[HealeyLienard1993\] via MSS npsauv.m (tau1..tau6).
         let (x_prop, epsilon) = self.propeller(u, n_p)?;
         let tau_control = Vector6::new(
             r3 * (p.X_r_dr * u_r * r * delta_r
@@ -783,12 +800,14 @@ impl Vehicle for NpsAuv2 {
         // Cross-flow drag by strip theory (MSS npsauv.m).
         let tau_crossflow = block_strips(&self.strips, v_r, w_r, q, r);
 
-        // Restoring forces: tau_hydrostatic = -g(eta) ([Fossen2021] Eq. 4.6, MSS gvect.m).
-        let g = g_eta(
+        // Restoring forces: tau_hydrostatic = -g(eta) (\[Fossen2021\] Eq. 4.6, MSS gvect.m).
+        let g = g_eta_trig(
             p.weight,
             p.buoyancy,
-            eta.phi(),
-            eta.theta(),
+            trig.sphi,
+            trig.cphi,
+            trig.sth,
+            trig.cth,
             &p.r_bg(),
             &p.r_bb(),
         );
@@ -798,9 +817,8 @@ impl Vehicle for NpsAuv2 {
         let (i_xy, i_yz, i_xz) = (p.i_xy, p.i_yz, p.i_xz);
         let X_h = r2 * (p.X_v_v * v_r * v_r + p.X_w_w * w_r * w_r)
             + r3 * ((m + p.X_v_r) * v_r * r + (p.X_w_q - m) * w_r * q + p.X_v_p * v_r * pr)
-            + r4 * ((m * x_g / l + p.X_q_q) * q * q + (m * x_g / l + p.X_r_r) * r * r
-                - m * y_g / l * pr * q
-                + (p.X_p_r - m * z_g / l) * pr * r
+            + r4 * ((m_xg_l + p.X_q_q) * q * q + (m_xg_l + p.X_r_r) * r * r - m_yg_l * pr * q
+                + (p.X_p_r - m_zg_l) * pr * r
                 + p.X_p_p * pr * pr);
         let Y_h = r2 * (p.Y_v * u_r * v_r + p.Y_v_w * v_r * w_r)
             + r3 * (p.Y_p * u_r * pr
@@ -850,14 +868,8 @@ impl Vehicle for NpsAuv2 {
 
         // nu_dot = nu_c_dot + M^-1 (tau_control + tau_hydrodynamic + tau_crossflow - g(eta))
         let rhs = tau_control + tau_hydrodynamic + tau_crossflow - g;
-        let nu_dot = nu_c_dot
-            + self
-                .m_lu
-                .solve(&rhs)
-                .ok_or(ModelError::SingularMassMatrix {
-                    vehicle: Self::NAME,
-                })?;
-        let eta_dot = eta_dot(&eta, &nu)?;
+        let nu_dot = nu_c_dot + self.m_inv * rhs;
+        let eta_dot = eta_dot_trig(&trig, &nu)?;
         xdot.fixed_rows_mut::<6>(0).copy_from(&nu_dot);
         xdot.fixed_rows_mut::<6>(6).copy_from(&eta_dot);
         check_finite(Self::NAME, Self::STATE_NAMES, xdot)

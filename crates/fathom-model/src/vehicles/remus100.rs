@@ -5,7 +5,7 @@
 //! Equations and numbers follow MSS `CRAFT/AUV/models/remus100.m` (MIT licence, blob
 //! `0e571821`) and the MSS functions it calls, reproduced to round-off; see `docs/MODEL.md`.
 
-use nalgebra::{LU, Matrix3, Matrix6, SVector, U6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::actuator::sat;
@@ -13,9 +13,9 @@ use crate::added_mass::{c_a, imlay61};
 use crate::crossflow::cylinder_strips;
 use crate::current::CurrentFrame;
 use crate::damping::{DampingTimeConstants, linear_damping};
-use crate::kinematics::eta_dot;
+use crate::kinematics::{EulerTrig, eta_dot_trig};
 use crate::lift_drag::force_lift_drag;
-use crate::restoring::{g_eta, gravity_wgs84};
+use crate::restoring::{g_eta_trig, gravity_wgs84};
 use crate::rigid_body::{c_rb_from_cg, m_rb_from_cg};
 use crate::vehicle::check_finite;
 use crate::{Current, Eta, ModelError, Nu, Vehicle};
@@ -217,7 +217,8 @@ pub struct Remus100 {
     m_rb: Matrix6<f64>,
     m_a: Matrix6<f64>,
     m: Matrix6<f64>,
-    m_lu: LU<f64, U6, U6>,
+    /// M^-1, formed once: the mass matrix is constant.
+    m_inv: Matrix6<f64>,
     d_linear: Matrix6<f64>,
     weight: f64,
     planform: f64,
@@ -286,12 +287,12 @@ impl Remus100 {
         let m_rb = m_rb_from_cg(mass, &params.r_bg(), &i_g);
         let m_a = imlay61(a, b, params.r44, params.rho);
         let m = m_rb + m_a;
-        let m_lu = m.lu();
-        if !m_lu.is_invertible() || !m.iter().all(|v| v.is_finite()) {
-            return Err(ModelError::SingularMassMatrix {
+        let m_inv = m
+            .try_inverse()
+            .filter(|inv| inv.iter().all(|v| v.is_finite()))
+            .ok_or(ModelError::SingularMassMatrix {
                 vehicle: Self::NAME,
-            });
-        }
+            })?;
         let weight = mass * gravity_wgs84(params.latitude);
         let d_linear = linear_damping(
             &DampingTimeConstants {
@@ -314,7 +315,7 @@ impl Remus100 {
             m_rb,
             m_a,
             m,
-            m_lu,
+            m_inv,
             d_linear,
             weight,
             planform,
@@ -422,7 +423,7 @@ impl Vehicle for Remus100 {
     /// J(eta) nu]`.
     ///
     /// # Source
-    /// [Fossen2021] Eq. 8.1 and Sec. 8.4; MSS `remus100.m`.
+    /// \[Fossen2021\] Eq. 8.1 and Sec. 8.4; MSS `remus100.m`.
     ///
     /// # Deviation from source
     /// With [`Remus100Corrections::speed_over_ground_squared`] off (the default, as MSS),
@@ -445,10 +446,10 @@ impl Vehicle for Remus100 {
         let n_p = sat(ui[2], p.n_max_rpm) / 60.0; // rev/s
 
         // Ocean current in BODY and relative velocity.
+        let trig = EulerTrig::new(eta.phi(), eta.theta(), eta.psi());
         let (nu_c, nu_c_dot) = current.body(
             self.corrections.current_frame,
-            eta.phi(),
-            eta.theta(),
+            &trig,
             eta.psi(),
             &nu.angular(),
         );
@@ -489,11 +490,13 @@ impl Vehicle for Remus100 {
         );
         let tau_crossflow =
             cylinder_strips(p.length, p.diameter, p.diameter, p.rho_crossflow, &nu_r);
-        let g = g_eta(
+        let g = g_eta_trig(
             self.weight,
             self.weight,
-            eta.phi(),
-            eta.theta(),
+            trig.sphi,
+            trig.cphi,
+            trig.sth,
+            trig.cth,
             &p.r_bg(),
             &p.r_bb(),
         );
@@ -520,14 +523,8 @@ impl Vehicle for Remus100 {
 
         // M nu_r_dot + C nu_r + D nu_r + g = tau + tau_liftdrag + tau_crossflow
         let rhs = tau + tau_liftdrag + tau_crossflow - c * nu_r - d * nu_r - g;
-        let nu_dot = nu_c_dot
-            + self
-                .m_lu
-                .solve(&rhs)
-                .ok_or(ModelError::SingularMassMatrix {
-                    vehicle: Self::NAME,
-                })?;
-        let eta_dot = eta_dot(&eta, &nu)?;
+        let nu_dot = nu_c_dot + self.m_inv * rhs;
+        let eta_dot = eta_dot_trig(&trig, &nu)?;
         let mut xdot = Remus100State::zeros();
         xdot.fixed_rows_mut::<6>(0).copy_from(&nu_dot);
         xdot.fixed_rows_mut::<6>(6).copy_from(&eta_dot);

@@ -3,6 +3,7 @@
 
 use fathom_model::crossflow::{BlockStrips, CrossflowPitchSign, block_strips};
 use fathom_model::current::CurrentFrame;
+use fathom_model::kinematics::EulerTrig;
 use fathom_model::vehicles::remus100::{Remus100Command, Remus100State};
 use fathom_model::{
     Current, NpsAuv2, NpsAuv2Corrections, NpsAuv2Params, Remus100, Remus100Corrections,
@@ -167,20 +168,45 @@ fn full_current_rotation_reduces_to_mss_when_level() {
         vertical: 0.0,
     };
     let omega = Vector3::new(0.01, -0.02, 0.05);
-    let (a, da) = c.body(CurrentFrame::Mss, 0.0, 0.0, 1.1, &omega);
-    let (b, db) = c.body(CurrentFrame::Full, 0.0, 0.0, 1.1, &omega);
+    let (a, da) = c.body(
+        CurrentFrame::Mss,
+        &EulerTrig::new(0.0, 0.0, 1.1),
+        1.1,
+        &omega,
+    );
+    let (b, db) = c.body(
+        CurrentFrame::Full,
+        &EulerTrig::new(0.0, 0.0, 1.1),
+        1.1,
+        &omega,
+    );
     assert!((a - b).abs().max() < 1e-15);
     // With omega = (0, 0, r) the derivatives agree too.
     let yaw_only = Vector3::new(0.0, 0.0, 0.05);
-    let (_, da2) = c.body(CurrentFrame::Mss, 0.0, 0.0, 1.1, &yaw_only);
-    let (_, db2) = c.body(CurrentFrame::Full, 0.0, 0.0, 1.1, &yaw_only);
+    let (_, da2) = c.body(
+        CurrentFrame::Mss,
+        &EulerTrig::new(0.0, 0.0, 1.1),
+        1.1,
+        &yaw_only,
+    );
+    let (_, db2) = c.body(
+        CurrentFrame::Full,
+        &EulerTrig::new(0.0, 0.0, 1.1),
+        1.1,
+        &yaw_only,
+    );
     assert!((da2 - db2).abs().max() < 1e-15);
     assert!(
         (da - db).abs().max() > 1e-6,
         "p and q terms are what MSS drops"
     );
     // Rolled 0.5 rad: the full rotation moves part of the current into heave.
-    let (c_rolled, _) = c.body(CurrentFrame::Full, 0.5, 0.0, 1.1, &omega);
+    let (c_rolled, _) = c.body(
+        CurrentFrame::Full,
+        &EulerTrig::new(0.5, 0.0, 1.1),
+        1.1,
+        &omega,
+    );
     assert!(c_rolled[2].abs() > 0.05, "w_c = {}", c_rolled[2]);
     // The horizontal speed is preserved by a rotation.
     assert!((c_rolled.fixed_rows::<3>(0).norm() - 0.4).abs() < 1e-14);

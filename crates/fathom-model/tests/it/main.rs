@@ -1,7 +1,7 @@
 //! Integration tests of fathom-model: the MSS reference values, properties of the Fossen
+//! building blocks, the integrators, and the MSS corrections.
 
 #![allow(missing_docs, reason = "test helpers")]
-//! building blocks, the integrators, and the MSS corrections.
 
 mod corrections;
 mod integrators;

@@ -1,0 +1,222 @@
+//! `fathom eval`: evaluate a vehicle model's `xdot` on every row of a CSV file.
+//!
+//! The input header names the columns as `reference/npsauv_xdot.csv` (or
+//! `remus100_xdot.csv`) does: the state, the commands, and optionally the current
+//! `Vc,betaVc,w_c` (zero when absent). Other named columns are ignored. The output is the
+//! `xdot_*` columns, every value printed so that it parses back to the same f64. Nothing is
+//! written unless every row evaluated, so a partial output is never mistaken for a result.
+
+use std::io::{Read, Write};
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use fathom_model::{
+    Current, NpsAuv2, NpsAuv2Corrections, NpsAuv2Params, Remus100, Remus100Corrections,
+    Remus100Params, StateVector, Vehicle,
+};
+
+use crate::failure::{Failure, bad_input};
+
+/// The vehicles the CLI knows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum VehicleKind {
+    /// NPS AUV II (Healey and Lienard 1993), MSS npsauv.m: 17 states, 5 commands.
+    #[value(name = "nps-auv2")]
+    NpsAuv2,
+    /// REMUS 100, MSS remus100.m: 12 states, 3 commands.
+    #[value(name = "remus100")]
+    Remus100,
+}
+
+/// Evaluate the model's state derivative on every row of a CSV file.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "The input columns are named as in tests/reference/npsauv_xdot.csv \
+    (nps-auv2: u,v,w,p,q,r,x,y,z,phi,theta,psi,delta_r,delta_s,delta_bp,delta_bs,n_p_rpm,\
+    delta_r_com,delta_s_com,delta_bp_com,delta_bs_com,n_com_rpm) or remus100_xdot.csv \
+    (remus100: u..psi,delta_r,delta_s,n_rpm), plus the optional current Vc,betaVc,w_c \
+    (m/s, rad, m/s). Units: SI and radians; propeller speeds in rpm.\n\n\
+    Example:\n  fathom eval --vehicle nps-auv2 --input tests/reference/npsauv_xdot.csv"
+)]
+pub struct EvalArgs {
+    /// Which vehicle model.
+    #[arg(long, value_enum)]
+    vehicle: VehicleKind,
+    /// Input CSV file, or `-` for standard input.
+    #[arg(long)]
+    input: PathBuf,
+    /// Use the corrected physics instead of reproducing MSS (see docs/MODEL.md).
+    #[arg(long)]
+    corrected: bool,
+}
+
+/// Run `fathom eval`.
+pub fn run(args: &EvalArgs) -> Result<(), Failure> {
+    let (label, text) = read_input(&args.input)?;
+    let out = match (args.vehicle, args.corrected) {
+        (VehicleKind::NpsAuv2, false) => eval_csv(&NpsAuv2::default(), &label, &text)?,
+        (VehicleKind::NpsAuv2, true) => eval_csv(
+            &NpsAuv2::new(
+                NpsAuv2Params {
+                    eps_prop: 0.0,
+                    ..NpsAuv2Params::default()
+                },
+                NpsAuv2Corrections::all(),
+            )
+            .map_err(Failure::input)?,
+            &label,
+            &text,
+        )?,
+        (VehicleKind::Remus100, false) => eval_csv(&Remus100::default(), &label, &text)?,
+        (VehicleKind::Remus100, true) => eval_csv(
+            &Remus100::new(
+                Remus100Params::default().with_uniform_density(1026.0),
+                Remus100Corrections::all(),
+            )
+            .map_err(Failure::input)?,
+            &label,
+            &text,
+        )?,
+    };
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(out.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(|e| Failure::run(anyhow::anyhow!("cannot write to standard output: {e}")))
+}
+
+fn read_input(path: &PathBuf) -> Result<(String, String), Failure> {
+    if path.as_os_str() == "-" {
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| bad_input(format!("cannot read standard input: {e}")))?;
+        Ok(("<stdin>".to_owned(), text))
+    } else {
+        let label = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| bad_input(format!("cannot read {label}: {e}")))?;
+        Ok((label, text))
+    }
+}
+
+/// Evaluate every row; returns the whole output or the first error (naming line and column).
+pub fn eval_csv<V: Vehicle>(vehicle: &V, label: &str, text: &str) -> Result<String, Failure> {
+    if text.trim().is_empty() {
+        return Err(bad_input(format!(
+            "{label}: the file is empty; expected a header row naming the columns {}",
+            V::STATE_NAMES.join(",")
+        )));
+    }
+    let mut rdr = csv::ReaderBuilder::new()
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let header: Vec<String> = rdr
+        .headers()
+        .map_err(|e| bad_input(format!("{label}: cannot read the header row: {e}")))?
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    for (i, name) in header.iter().enumerate() {
+        if name.is_empty() {
+            return Err(bad_input(format!(
+                "{label} line 1: column {} of the header has no name (an extra comma?)",
+                i + 1
+            )));
+        }
+        if header[..i].contains(name) {
+            return Err(bad_input(format!(
+                "{label} line 1: column `{name}` appears twice in the header"
+            )));
+        }
+    }
+    let find = |name: &str| header.iter().position(|h| h == name);
+    let mut state_cols = Vec::with_capacity(V::STATE_NAMES.len());
+    let mut command_cols = Vec::with_capacity(V::COMMAND_NAMES.len());
+    for (names, cols) in [
+        (V::STATE_NAMES, &mut state_cols),
+        (V::COMMAND_NAMES, &mut command_cols),
+    ] {
+        for name in names {
+            let col = find(name).ok_or_else(|| {
+                bad_input(format!(
+                    "{label} line 1: missing column `{name}`; {} needs the columns {} and {}",
+                    V::NAME,
+                    V::STATE_NAMES.join(","),
+                    V::COMMAND_NAMES.join(",")
+                ))
+            })?;
+            cols.push(col);
+        }
+    }
+    let current_cols = [find("Vc"), find("betaVc"), find("w_c")];
+
+    let mut out = String::new();
+    let names: Vec<String> = V::STATE_NAMES.iter().map(|n| format!("xdot_{n}")).collect();
+    out.push_str(&names.join(","));
+    out.push('\n');
+
+    let mut rows = 0usize;
+    for record in rdr.records() {
+        let record = record.map_err(|e| bad_input(format!("{label}: {e}")))?;
+        let line = record.position().map_or(rows + 2, |p| p.line() as usize);
+        if record.len() == 1 && record.get(0) == Some("") {
+            continue; // a blank line
+        }
+        if record.len() != header.len() {
+            return Err(bad_input(format!(
+                "{label} line {line}: {} fields, but the header names {} columns{}",
+                record.len(),
+                header.len(),
+                if record.len() > header.len() {
+                    " (an extra unnamed column?)"
+                } else {
+                    ""
+                }
+            )));
+        }
+        let value = |col: usize| -> Result<f64, Failure> {
+            let raw = record.get(col).unwrap_or("");
+            match raw.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(bad_input(format!(
+                    "{label} line {line}, column `{}`: `{raw}` is not a finite number",
+                    header[col]
+                ))),
+            }
+        };
+        let mut x = V::State::zeros();
+        for (slot, &col) in x.as_mut_slice().iter_mut().zip(&state_cols) {
+            *slot = value(col)?;
+        }
+        let mut u = V::Command::zeros();
+        for (slot, &col) in u.as_mut_slice().iter_mut().zip(&command_cols) {
+            *slot = value(col)?;
+        }
+        let mut c = [0.0; 3];
+        for (slot, col) in c.iter_mut().zip(current_cols) {
+            if let Some(col) = col {
+                *slot = value(col)?;
+            }
+        }
+        let current = Current {
+            speed: c[0],
+            direction: c[1],
+            vertical: c[2],
+        };
+        let xdot = vehicle
+            .xdot(&x, &u, &current)
+            .map_err(|e| bad_input(format!("{label} line {line}: {e}")))?;
+        let fields: Vec<String> = xdot.as_slice().iter().map(|v| format!("{v:e}")).collect();
+        out.push_str(&fields.join(","));
+        out.push('\n');
+        rows += 1;
+    }
+    if rows == 0 {
+        return Err(bad_input(format!(
+            "{label}: the header is there but no data rows follow"
+        )));
+    }
+    Ok(out)
+}
