@@ -38,6 +38,7 @@ mod error;
 pub mod integrators;
 pub mod kinematics;
 pub mod lift_drag;
+pub mod linearize;
 pub mod restoring;
 pub mod rigid_body;
 pub mod state;

@@ -1,6 +1,7 @@
 //! The vehicle models.
 
 pub mod nps_auv2;
+pub mod nps_auv2_analytic;
 pub mod remus100;
 
 /// MATLAB's `sign`: -1, 0 or +1 (Rust's `f64::signum` returns +1 for +0).

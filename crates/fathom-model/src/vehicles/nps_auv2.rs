@@ -619,6 +619,11 @@ impl NpsAuv2 {
         &self.params
     }
 
+    /// `M^-1`, formed once when the model was built.
+    pub fn mass_matrix_inverse(&self) -> Matrix6<f64> {
+        self.m_inv
+    }
+
     /// The corrections in force.
     pub fn corrections(&self) -> &NpsAuv2Corrections {
         &self.corrections
@@ -655,7 +660,7 @@ impl NpsAuv2 {
     /// # Deviation from source
     /// MSS uses the absolute surge speed `u` here while the force uses `u_r^2`; kept.
     /// `sqrt(C_t + 1)` is imaginary for `C_t < -1` (strong reverse thrust): refused.
-    fn propeller(&self, u: f64, n_p: f64) -> Result<(f64, f64), ModelError> {
+    pub(crate) fn propeller(&self, u: f64, n_p: f64) -> Result<(f64, f64), ModelError> {
         let p = &self.params;
         let eps = p.eps_prop;
         let prop = p.prop_advance * n_p / (u + eps);
@@ -873,5 +878,39 @@ impl Vehicle for NpsAuv2 {
         xdot.fixed_rows_mut::<6>(0).copy_from(&nu_dot);
         xdot.fixed_rows_mut::<6>(6).copy_from(&eta_dot);
         check_finite(Self::NAME, Self::STATE_NAMES, xdot)
+    }
+}
+
+impl crate::linearize::Trimmable for NpsAuv2 {
+    const FIN_NAMES: &'static [&'static str] = &["delta_r", "delta_s", "delta_bp", "delta_bs"];
+
+    fn n_max_rpm(&self) -> f64 {
+        self.params.n_max_rpm
+    }
+
+    fn operating_point(&self, u0: f64, depth: f64, n_rpm: f64) -> (NpsAuv2State, NpsAuv2Command) {
+        let mut x = NpsAuv2State::zeros();
+        x[0] = u0;
+        x[8] = depth;
+        x[16] = n_rpm;
+        (x, NpsAuv2::command_hold(&x))
+    }
+
+    fn set_propeller(&self, x: &mut NpsAuv2State, u: &mut NpsAuv2Command, n_rpm: f64) {
+        x[16] = n_rpm;
+        u[4] = n_rpm;
+    }
+
+    fn set_fin(&self, x: &mut NpsAuv2State, u: &mut NpsAuv2Command, fin: usize, delta: f64) {
+        x[ACTUATOR_OFFSET + fin] = delta;
+        u[fin] = delta;
+    }
+
+    fn fin(&self, x: &NpsAuv2State, _u: &NpsAuv2Command, fin: usize) -> f64 {
+        x[ACTUATOR_OFFSET + fin]
+    }
+
+    fn propeller(&self, x: &NpsAuv2State, _u: &NpsAuv2Command) -> f64 {
+        x[16]
     }
 }

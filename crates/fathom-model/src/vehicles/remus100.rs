@@ -531,3 +531,34 @@ impl Vehicle for Remus100 {
         check_finite(Self::NAME, Self::STATE_NAMES, xdot)
     }
 }
+
+impl crate::linearize::Trimmable for Remus100 {
+    const FIN_NAMES: &'static [&'static str] = &["delta_r", "delta_s"];
+
+    fn n_max_rpm(&self) -> f64 {
+        self.params.n_max_rpm
+    }
+
+    fn operating_point(&self, u0: f64, depth: f64, n_rpm: f64) -> (Remus100State, Remus100Command) {
+        let mut x = Remus100State::zeros();
+        x[0] = u0;
+        x[8] = depth;
+        (x, Remus100Command::new(0.0, 0.0, n_rpm))
+    }
+
+    fn set_propeller(&self, _x: &mut Remus100State, u: &mut Remus100Command, n_rpm: f64) {
+        u[2] = n_rpm;
+    }
+
+    fn set_fin(&self, _x: &mut Remus100State, u: &mut Remus100Command, fin: usize, delta: f64) {
+        u[fin] = delta;
+    }
+
+    fn fin(&self, _x: &Remus100State, u: &Remus100Command, fin: usize) -> f64 {
+        u[fin]
+    }
+
+    fn propeller(&self, _x: &Remus100State, u: &Remus100Command) -> f64 {
+        u[2]
+    }
+}

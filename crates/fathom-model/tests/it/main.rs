@@ -5,6 +5,7 @@
 
 mod corrections;
 mod integrators;
+mod linearize;
 mod properties;
 mod reference;
 
