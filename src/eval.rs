@@ -9,24 +9,14 @@
 use std::io::{Read, Write};
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use fathom_model::{
     Current, NpsAuv2, NpsAuv2Corrections, NpsAuv2Params, Remus100, Remus100Corrections,
     Remus100Params, StateVector, Vehicle,
 };
 
 use crate::failure::{Failure, bad_input};
-
-/// The vehicles the CLI knows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum VehicleKind {
-    /// NPS AUV II (Healey and Lienard 1993), MSS npsauv.m: 17 states, 5 commands.
-    #[value(name = "nps-auv2")]
-    NpsAuv2,
-    /// REMUS 100, MSS remus100.m: 12 states, 3 commands.
-    #[value(name = "remus100")]
-    Remus100,
-}
+use crate::vehicle::VehicleKind;
 
 /// Evaluate the model's state derivative on every row of a CSV file.
 #[derive(Debug, Args)]

@@ -4,6 +4,10 @@
 
 mod eval;
 mod failure;
+mod linearize;
+mod output;
+mod validate;
+mod vehicle;
 
 use std::process::ExitCode;
 
@@ -16,7 +20,9 @@ use crate::failure::Failure;
 #[command(name = "fathom", version, about, long_about = None)]
 #[command(after_help = "Examples:\n  \
     fathom eval --vehicle nps-auv2 --input tests/reference/npsauv_xdot.csv > xdot.csv\n  \
-    fathom eval --vehicle remus100 --input states.csv --corrected\n\n\
+    fathom eval --vehicle remus100 --input states.csv --corrected\n  \
+    fathom linearize --vehicle nps-auv2 --speed 1.2 --json\n  \
+    fathom validate --vehicle nps-auv2 --speed 0.8,1.2,1.8 --plots plots/\n\n\
     Exit codes: 0 success, 1 the run failed, 2 bad input.")]
 struct Cli {
     #[command(subcommand)]
@@ -26,12 +32,16 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     Eval(eval::EvalArgs),
+    Linearize(linearize::LinearizeArgs),
+    Validate(validate::ValidateArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: Result<(), Failure> = match cli.command {
         Command::Eval(args) => eval::run(&args),
+        Command::Linearize(args) => linearize::run(&args),
+        Command::Validate(args) => validate::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -3,6 +3,7 @@
 #![allow(missing_docs, reason = "test helpers")]
 
 mod eval;
+mod linearize;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -35,6 +35,7 @@ pub mod crossflow;
 pub mod current;
 pub mod damping;
 mod error;
+pub mod fidelity;
 pub mod integrators;
 pub mod kinematics;
 pub mod lift_drag;

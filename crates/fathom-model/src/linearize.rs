@@ -35,17 +35,16 @@ pub trait Trimmable: Vehicle {
     fn n_max_rpm(&self) -> f64;
     /// Straight-ahead state at surge speed `u0` (m/s) and depth (m), level, fins at zero,
     /// propeller at `n_rpm`, with commands that hold it there.
-    fn operating_point(
-        &self,
-        u0: f64,
-        depth: f64,
-        n_rpm: f64,
-    ) -> (Self::State, Self::Command);
+    fn operating_point(&self, u0: f64, depth: f64, n_rpm: f64) -> (Self::State, Self::Command);
     /// Set the propeller speed (rpm) in state and command alike.
     fn set_propeller(&self, x: &mut Self::State, u: &mut Self::Command, n_rpm: f64);
     /// Set fin `fin` to `delta` (rad) in state and command alike, so actuators are at rest.
     fn set_fin(&self, x: &mut Self::State, u: &mut Self::Command, fin: usize, delta: f64);
-    /// The fin deflection (rad).
+    /// Command fin `fin` to `delta` (rad), leaving the actuator state to follow.
+    fn set_fin_command(&self, u: &mut Self::Command, fin: usize, delta: f64) {
+        u.as_mut_slice()[fin] = delta;
+    }
+    /// The fin deflection (rad) that acts on the vehicle.
     fn fin(&self, x: &Self::State, u: &Self::Command, fin: usize) -> f64;
     /// The propeller speed (rpm).
     fn propeller(&self, x: &Self::State, u: &Self::Command) -> f64;
@@ -77,7 +76,9 @@ pub enum TrimError {
         speed: f64,
     },
     /// Newton did not converge.
-    #[error("{vehicle}: trim at {speed} m/s did not converge (residual {residual:e} after {iterations} iterations)")]
+    #[error(
+        "{vehicle}: trim at {speed} m/s did not converge (residual {residual:e} after {iterations} iterations)"
+    )]
     NoConvergence {
         /// Vehicle name.
         vehicle: &'static str,
@@ -153,7 +154,9 @@ fn trim_residual<V: Trimmable>(
     let (x, u) = trim_state(v, speed, depth, z);
     let f = v.xdot(&x, &u, &Current::NONE)?;
     let f = f.as_slice();
-    Ok(TrimVector::from_column_slice(&[f[0], f[2], f[4], f[8], f[1], f[3], f[5]]))
+    Ok(TrimVector::from_column_slice(&[
+        f[0], f[2], f[4], f[8], f[1], f[3], f[5],
+    ]))
 }
 
 fn with_n(n: f64) -> TrimVector {
@@ -180,9 +183,8 @@ pub fn trim<V: Trimmable>(v: &V, speed: f64, depth: f64) -> Result<TrimOf<V>, Tr
         });
     }
     let n_max = v.n_max_rpm();
-    let udot = |n: f64| -> Result<f64, ModelError> {
-        Ok(trim_residual(v, speed, depth, &with_n(n))?[0])
-    };
+    let udot =
+        |n: f64| -> Result<f64, ModelError> { Ok(trim_residual(v, speed, depth, &with_n(n))?[0]) };
     let f_hi = udot(n_max)?;
     if f_hi < 0.0 {
         // Report the speed the limit reaches, so the user knows what to ask for.
@@ -213,7 +215,13 @@ pub fn trim<V: Trimmable>(v: &V, speed: f64, depth: f64) -> Result<TrimOf<V>, Tr
     }
     let mut n = b;
     for _ in 0..200 {
-        n = if fb != fa { b - fb * (b - a) / (fb - fa) } else { 0.5 * (a + b) };
+        // The secant point; non-finite when fa == fb, then bisect.
+        let secant = b - fb * (b - a) / (fb - fa);
+        n = if secant.is_finite() {
+            secant
+        } else {
+            0.5 * (a + b)
+        };
         if !(n > a.min(b) && n < a.max(b)) {
             n = 0.5 * (a + b);
         }
@@ -264,7 +272,10 @@ pub fn trim<V: Trimmable>(v: &V, speed: f64, depth: f64) -> Result<TrimOf<V>, Tr
     let (x, u) = trim_state(v, speed, depth, &z);
     let f = v.xdot(&x, &u, &Current::NONE)?;
     let fs = f.as_slice();
-    let residual = fs[..6].iter().chain([&fs[8]]).fold(0.0f64, |m, v| m.max(v.abs()));
+    let residual = fs[..6]
+        .iter()
+        .chain([&fs[8]])
+        .fold(0.0f64, |m, v| m.max(v.abs()));
     if residual > 1e-8 {
         return Err(TrimError::NoConvergence {
             vehicle: V::NAME,
@@ -316,10 +327,7 @@ pub const REL_STEP: f64 = 1e-6;
 /// `df/dx_j = (f(x + h_j e_j) - f(x - h_j e_j)) / (2 h_j)`, the current zero; the fin columns
 /// perturb the actual fin deflection with the command moved along, so the actuator lag
 /// plays no part (as `reference/npsauv_linear.txt`).
-pub fn linearize<V: Trimmable>(
-    v: &V,
-    trim: &TrimOf<V>,
-) -> Result<Linearization, ModelError> {
+pub fn linearize<V: Trimmable>(v: &V, trim: &TrimOf<V>) -> Result<Linearization, ModelError> {
     let f = |x: &V::State, u: &V::Command| -> Result<SVector<f64, 12>, ModelError> {
         let xd = v.xdot(x, u, &Current::NONE)?;
         Ok(SVector::<f64, 12>::from_column_slice(&xd.as_slice()[..12]))

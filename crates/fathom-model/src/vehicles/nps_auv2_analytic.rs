@@ -5,13 +5,13 @@
 
 use nalgebra::{DMatrix, DVector, Matrix6, SMatrix, SVector};
 
-use crate::linearize::{Linearization, LinearModel, Trimmable};
+use crate::linearize::{LinearModel, Linearization, Trimmable};
 use crate::vehicles::nps_auv2::NpsAuv2;
 
 /// Dimensional linear hydrodynamic derivatives of the NPS AUV II at a forward speed.
 ///
 /// # Model
-/// From the prime system ([Fossen2021] App. D.2) with `r_k = 1/2 rho L^k`:
+/// From the prime system (\[Fossen2021\] App. D.2) with `r_k = 1/2 rho L^k`:
 /// `Y_v = r2 Y_v' u0`, `Y_r = r3 Y_r' u0`, `N_v = r3 N_v' u0`, `N_r = r4 N_r' u0`,
 /// `Z_w = r2 Z_w' u0`, `Z_q = r3 Z_q' u0`, `M_w = r3 M_w' u0`, `M_q = r4 M_q' u0`,
 /// `Y_delta = r2 Y_dr' u0^2`, `N_delta = r3 N_dr' u0^2`, `Z_delta = r2 Z_ds' u0^2`,
@@ -22,10 +22,13 @@ use crate::vehicles::nps_auv2::NpsAuv2;
 /// is -1.8e-9 there, so they are negligible but kept for exactness.
 ///
 /// # Source
-/// [HealeyLienard1993]; seed eq. 9 and 16; MSS `npsauv.m`.
+/// \[HealeyLienard1993\]; seed eq. 9 and 16; MSS `npsauv.m`.
 #[expect(non_snake_case, reason = "SNAME notation")]
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[allow(missing_docs, reason = "each field is the SNAME derivative of its name")]
+#[allow(
+    missing_docs,
+    reason = "each field is the SNAME derivative of its name"
+)]
 pub struct LinearCoefficients {
     pub u0: f64,
     pub mass: f64,
@@ -154,7 +157,7 @@ impl NpsAuv2 {
         d[(5, 1)] = c.N_v;
         d[(5, 3)] = c.N_p;
         d[(5, 5)] = c.N_r - c.mass * p.x_g * u0;
-        // d g / d eta at phi = theta = 0 ([Fossen2021] Eq. 4.6), columns x y z phi theta psi.
+        // d g / d eta at phi = theta = 0 (\[Fossen2021\] Eq. 4.6), columns x y z phi theta psi.
         let (w, b) = (p.weight, p.buoyancy);
         let xw = p.x_g * w - p.x_b * b;
         let yw = p.y_g * w - p.y_b * b;
@@ -282,7 +285,7 @@ impl NpsAuv2 {
             -1.0, 0.0, u0, 0.0,
         ]);
         let m_inv = m.try_inverse().expect("positive mass and inertia");
-        let a = -(&m_inv * n);
+        let a = (-(&m_inv * n)).map(|v| v + 0.0); // + 0.0 turns -0 into 0
         let b = &m_inv * DVector::from_column_slice(&[c.Z_ds, c.M_ds, 0.0, 0.0]);
         LinearModel {
             states: vec!["w", "q", "theta", "z"],
@@ -294,4 +297,3 @@ impl NpsAuv2 {
         }
     }
 }
-

@@ -555,7 +555,7 @@ impl crate::linearize::Trimmable for Remus100 {
     }
 
     fn fin(&self, _x: &Remus100State, u: &Remus100Command, fin: usize) -> f64 {
-        u[fin]
+        sat(u[fin], self.params.delta_max)
     }
 
     fn propeller(&self, _x: &Remus100State, u: &Remus100Command) -> f64 {

@@ -23,22 +23,36 @@ fn reference_blocks() -> Vec<RefBlock> {
     let lines: Vec<&str> = text.lines().collect();
     let mut i = 0;
     let numbers = |line: &str| -> Vec<f64> {
-        line.split_whitespace().skip(1).map(|t| t.parse().expect("number")).collect()
+        line.split_whitespace()
+            .skip(1)
+            .map(|t| t.parse().expect("number"))
+            .collect()
     };
     while i < lines.len() {
         if let Some(rest) = lines[i].strip_prefix("u0 = ") {
-            let u0: f64 = rest.split_whitespace().next().expect("u0").parse().expect("u0");
+            let u0: f64 = rest
+                .split_whitespace()
+                .next()
+                .expect("u0")
+                .parse()
+                .expect("u0");
             let n_rpm: f64 = lines[i + 1]
                 .strip_prefix("trim n_p = ")
                 .and_then(|s| s.split_whitespace().next())
                 .expect("trim line")
                 .parse()
                 .expect("n");
-            let a_at = (i..lines.len()).find(|&k| lines[k].starts_with("A (12x12)")).expect("A");
+            let a_at = (i..lines.len())
+                .find(|&k| lines[k].starts_with("A (12x12)"))
+                .expect("A");
             let a_rows: Vec<Vec<f64>> = (1..=12).map(|k| numbers(lines[a_at + k])).collect();
-            let b_at = (a_at..lines.len()).find(|&k| lines[k].starts_with("B (12x4)")).expect("B");
+            let b_at = (a_at..lines.len())
+                .find(|&k| lines[k].starts_with("B (12x4)"))
+                .expect("B");
             let b_rows: Vec<Vec<f64>> = (1..=12).map(|k| numbers(lines[b_at + k])).collect();
-            let bn_at = (b_at..lines.len()).find(|&k| lines[k].starts_with("bn (12x1)")).expect("bn");
+            let bn_at = (b_at..lines.len())
+                .find(|&k| lines[k].starts_with("bn (12x1)"))
+                .expect("bn");
             let bn: Vec<f64> = (1..=12).map(|k| numbers(lines[bn_at + k])[0]).collect();
             blocks.push(RefBlock {
                 u0,
@@ -63,7 +77,11 @@ fn check(what: &str, got: f64, want: f64) {
     } else {
         (got - want).abs() <= 1e-8
     };
-    assert!(ok, "{what}: got {got:e}, want {want:e}, diff {:e}", got - want);
+    assert!(
+        ok,
+        "{what}: got {got:e}, want {want:e}, diff {:e}",
+        got - want
+    );
 }
 
 fn check_matrices(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>) {
@@ -108,7 +126,11 @@ fn analytic_linearization_matches_the_jacobians_at_unseen_speeds() {
     for u0 in [0.6, 0.9, 1.2, 1.5, 1.83] {
         let t = trim(&auv, u0, 25.0).expect("trim");
         let n_analytic = 60.0 * (u0 + 1e-10) / (2.0 * std::f64::consts::PI * 0.012);
-        assert!((t.n_rpm - n_analytic).abs() < 1e-9 * n_analytic, "u0 {u0}: n {}", t.n_rpm);
+        assert!(
+            (t.n_rpm - n_analytic).abs() < 1e-9 * n_analytic,
+            "u0 {u0}: n {}",
+            t.n_rpm
+        );
         let jac = linearize(&auv, &t).expect("linearize");
         let ana = auv.analytic_linearization(u0, t.n_rpm);
         check_matrices(&format!("A at {u0}"), &a_dyn(&ana), &a_dyn(&jac));
@@ -124,8 +146,14 @@ fn paper_models_keep_the_structure_and_differ_only_by_their_simplifications() {
     let steer = auv.paper_steering(1.2, t.n_rpm);
     let dive = auv.paper_diving(1.2, t.n_rpm);
     // Kinematic rows are exact in both routes.
-    assert_eq!(steer.a.row(2).iter().copied().collect::<Vec<_>>(), [0.0, 1.0, 0.0]);
-    assert_eq!(dive.a.row(2).iter().copied().collect::<Vec<_>>(), [0.0, -1.2, 0.0]);
+    assert_eq!(
+        steer.a.row(2).iter().copied().collect::<Vec<_>>(),
+        [0.0, 1.0, 0.0]
+    );
+    assert_eq!(
+        dive.a.row(2).iter().copied().collect::<Vec<_>>(),
+        [0.0, -1.2, 0.0]
+    );
     let js = jac.steering();
     let jd = jac.diving();
     assert!((js.a[(2, 1)] - 1.0).abs() < 1e-9 && (jd.a[(2, 1)] + 1.2).abs() < 1e-9);
@@ -136,7 +164,10 @@ fn paper_models_keep_the_structure_and_differ_only_by_their_simplifications() {
     for r in 0..2 {
         for c in 0..3 {
             let (p, j) = (dive4.a[(r, c)], jd4.a[(r, c)]);
-            assert!((p - j).abs() < 2e-3 * j.abs().max(1e-2), "eq. 18 A[{r},{c}] {p} vs {j}");
+            assert!(
+                (p - j).abs() < 2e-3 * j.abs().max(1e-2),
+                "eq. 18 A[{r},{c}] {p} vs {j}"
+            );
         }
     }
     // Same signs everywhere in the dynamic rows of the 3-state models.
@@ -161,15 +192,25 @@ fn paper_models_keep_the_structure_and_differ_only_by_their_simplifications() {
 fn trim_refuses_a_speed_beyond_the_propeller_limit() {
     let auv = NpsAuv2::default();
     match trim(&auv, 2.0, 10.0) {
-        Err(TrimError::SpeedUnreachable { top_speed, n_max_rpm, .. }) => {
+        Err(TrimError::SpeedUnreachable {
+            top_speed,
+            n_max_rpm,
+            ..
+        }) => {
             // prop = 1 at 1500 rpm: u = 0.012 * 1500 * 2 pi / 60 = 1.885 m/s.
             assert!((top_speed - 1.884956).abs() < 1e-3, "top speed {top_speed}");
             assert!((n_max_rpm - 1500.0).abs() < 1e-12);
         }
         other => panic!("expected SpeedUnreachable, got {other:?}"),
     }
-    assert!(matches!(trim(&auv, 0.0, 10.0), Err(TrimError::NonPositiveSpeed { .. })));
-    assert!(matches!(trim(&auv, -1.0, 10.0), Err(TrimError::NonPositiveSpeed { .. })));
+    assert!(matches!(
+        trim(&auv, 0.0, 10.0),
+        Err(TrimError::NonPositiveSpeed { .. })
+    ));
+    assert!(matches!(
+        trim(&auv, -1.0, 10.0),
+        Err(TrimError::NonPositiveSpeed { .. })
+    ));
 }
 
 #[test]
@@ -185,8 +226,16 @@ fn remus100_trims_and_linearizes() {
     assert!(s.is_controllable() && d.is_controllable());
     // remus100.m: Y_r = -1/2 rho U^2 A C_L delta_r at x_r = -a, so +delta_r gives -Y and
     // +N: the REMUS turns to starboard (the opposite of the NPS AUV II's convention).
-    assert!(s.b[0] < 0.0 && s.b[1] > 0.0, "v_dot, r_dot per rudder {}, {}", s.b[0], s.b[1]);
+    assert!(
+        s.b[0] < 0.0 && s.b[1] > 0.0,
+        "v_dot, r_dot per rudder {}, {}",
+        s.b[0],
+        s.b[1]
+    );
     // It rolls a little to balance the propeller torque (K_prop / 10).
     assert!(t.phi.abs() > 1e-4 && t.phi.abs() < 0.1, "phi {}", t.phi);
-    assert!(trim(&auv, 3.0, 10.0).is_err(), "REMUS 100 tops out near 2.5 m/s");
+    assert!(
+        trim(&auv, 3.0, 10.0).is_err(),
+        "REMUS 100 tops out near 2.5 m/s"
+    );
 }

@@ -1,0 +1,313 @@
+//! `fathom linearize`: trim, the full Jacobians, and the reduced steering and diving models.
+
+use clap::Args;
+use fathom_model::linearize::{
+    LinearModel, Linearization, RIGID_BODY_STATES, TrimOf, Trimmable, linearize, trim,
+};
+use fathom_model::{NpsAuv2, Remus100};
+use serde_json::{Value, json};
+
+use crate::failure::{Failure, bad_input};
+use crate::vehicle::VehicleKind;
+
+/// Trim the vehicle at a speed and print its linearization.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Prints the trim (propeller speed and attitude of straight-and-level \
+    flight), the 12x12 A (states u v w p q r x y z phi theta psi) and B (fin deflections, \
+    actuator lag left out), and the reduced steering [v r psi] and diving [q theta z] \
+    models, each as the Jacobian sub-block and (NPS AUV II) the seed paper's eq. 14 and 19, \
+    with eigenvalues and controllability. --json prints the same as JSON (keys in \
+    docs/LINEARIZATION.md).\n\nExamples:\n  fathom linearize --vehicle nps-auv2 --speed 1.2\n  \
+    fathom linearize --vehicle nps-auv2 --speed 1.83 --json > lin.json"
+)]
+pub struct LinearizeArgs {
+    /// Which vehicle model.
+    #[arg(long, value_enum)]
+    vehicle: VehicleKind,
+    /// Trim forward speed u0 (m/s).
+    #[arg(long)]
+    speed: f64,
+    /// Trim depth (m); it does not enter the dynamics.
+    #[arg(long, default_value_t = 10.0)]
+    depth: f64,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The models a report shows for one plane.
+pub struct PlaneModels {
+    pub jacobian: LinearModel,
+    pub paper: Option<LinearModel>,
+}
+
+/// Everything `linearize` reports, for either vehicle.
+pub struct Report {
+    pub vehicle: &'static str,
+    pub speed: f64,
+    pub depth: f64,
+    pub trim_json: Value,
+    pub trim_text: String,
+    pub lin: Linearization,
+    pub steering: PlaneModels,
+    pub diving: PlaneModels,
+    pub diving_with_heave: PlaneModels,
+}
+
+fn trim_summary<V: Trimmable>(t: &TrimOf<V>) -> (Value, String) {
+    let j = json!({
+        "n_rpm": t.n_rpm,
+        "w": t.w,
+        "theta": t.theta,
+        "delta_s": t.delta_s,
+        "v": t.v,
+        "phi": t.phi,
+        "delta_r": t.delta_r,
+        "residual": t.residual,
+        "iterations": t.iterations,
+    });
+    let s = format!(
+        "n = {:.9} rpm, theta = {:.3e} deg, w = {:.3e} m/s, delta_s = {:.3e} deg, \
+         phi = {:.3e} deg, v = {:.3e} m/s, delta_r = {:.3e} deg\n  residual max|x_dot| = {:.3e} \
+         ({} Newton iterations)",
+        t.n_rpm,
+        t.theta.to_degrees(),
+        t.w,
+        t.delta_s.to_degrees(),
+        t.phi.to_degrees(),
+        t.v,
+        t.delta_r.to_degrees(),
+        t.residual,
+        t.iterations
+    );
+    (j, s)
+}
+
+fn report_for<V: Trimmable>(
+    v: &V,
+    speed: f64,
+    depth: f64,
+    paper: impl Fn(&V, &TrimOf<V>) -> Option<[LinearModel; 3]>,
+) -> Result<Report, Failure> {
+    let t = trim(v, speed, depth).map_err(Failure::input)?;
+    let lin = linearize(v, &t).map_err(Failure::run)?;
+    let (trim_json, trim_text) = trim_summary::<V>(&t);
+    let [ps, pd, pd4] = match paper(v, &t) {
+        Some([a, b, c]) => [Some(a), Some(b), Some(c)],
+        None => [None, None, None],
+    };
+    Ok(Report {
+        vehicle: V::NAME,
+        speed,
+        depth,
+        trim_json,
+        trim_text,
+        steering: PlaneModels {
+            jacobian: lin.steering(),
+            paper: ps,
+        },
+        diving: PlaneModels {
+            jacobian: lin.diving(),
+            paper: pd,
+        },
+        diving_with_heave: PlaneModels {
+            jacobian: lin.diving_with_heave(),
+            paper: pd4,
+        },
+        lin,
+    })
+}
+
+/// Trim and linearize a vehicle (shared with `validate`).
+pub fn report(kind: VehicleKind, speed: f64, depth: f64) -> Result<Report, Failure> {
+    if !speed.is_finite() || !depth.is_finite() {
+        return Err(bad_input(format!(
+            "--speed and --depth must be finite numbers (got {speed}, {depth})"
+        )));
+    }
+    match kind {
+        VehicleKind::NpsAuv2 => report_for(&NpsAuv2::default(), speed, depth, |v, t| {
+            Some([
+                v.paper_steering(t.speed, t.n_rpm),
+                v.paper_diving(t.speed, t.n_rpm),
+                v.paper_diving_with_heave(t.speed, t.n_rpm),
+            ])
+        }),
+        VehicleKind::Remus100 => report_for(&Remus100::default(), speed, depth, |_, _| None),
+    }
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> Value {
+    Value::Array(
+        (0..m.nrows())
+            .map(|r| json!(m.row(r).iter().copied().collect::<Vec<f64>>()))
+            .collect(),
+    )
+}
+
+fn model_json(m: &LinearModel) -> Value {
+    json!({
+        "A": rows(&m.a),
+        "b": m.b.iter().copied().collect::<Vec<f64>>(),
+        "eigenvalues": m.eigenvalues().iter().map(|(re, im)| json!([re, im])).collect::<Vec<_>>(),
+        "controllable": m.is_controllable(),
+        "controllability_singular_values": m.controllability_singular_values(),
+    })
+}
+
+fn plane_json(p: &PlaneModels) -> Value {
+    json!({
+        "states": p.jacobian.states,
+        "input": p.jacobian.input,
+        "output": p.jacobian.output,
+        "jacobian": model_json(&p.jacobian),
+        "paper": p.paper.as_ref().map(model_json),
+    })
+}
+
+impl Report {
+    /// The JSON document (keys documented in docs/LINEARIZATION.md).
+    pub fn to_json(&self) -> Value {
+        let a = nalgebra::DMatrix::from_fn(12, 12, |r, c| self.lin.a[(r, c)]);
+        json!({
+            "vehicle": self.vehicle,
+            "speed": self.speed,
+            "depth": self.depth,
+            "trim": self.trim_json,
+            "states": RIGID_BODY_STATES,
+            "fins": self.lin.fin_names,
+            "A": rows(&a),
+            "B": rows(&self.lin.b),
+            "bn": self.lin.bn.iter().copied().collect::<Vec<f64>>(),
+            "steering": plane_json(&self.steering),
+            "diving": plane_json(&self.diving),
+            "diving_with_heave": plane_json(&self.diving_with_heave),
+        })
+    }
+
+    /// The text report.
+    pub fn to_text(&self) -> String {
+        let mut s = String::new();
+        let w = |s: &mut String, line: String| {
+            s.push_str(&line);
+            s.push('\n');
+        };
+        w(
+            &mut s,
+            format!(
+                "{} trimmed at u0 = {} m/s, depth {} m",
+                self.vehicle, self.speed, self.depth
+            ),
+        );
+        w(&mut s, format!("  {}", self.trim_text));
+        w(&mut s, String::new());
+        w(
+            &mut s,
+            format!(
+                "A (12x12): rows x_dot of, columns d/d of {}",
+                RIGID_BODY_STATES.join(" ")
+            ),
+        );
+        for (r, name) in RIGID_BODY_STATES.iter().enumerate() {
+            let cells: Vec<String> = (0..12)
+                .map(|c| format!("{:11.3e}", self.lin.a[(r, c)]))
+                .collect();
+            w(&mut s, format!("  {name:<6}{}", cells.join("")));
+        }
+        w(&mut s, String::new());
+        w(
+            &mut s,
+            format!(
+                "B (12x{}): columns {}",
+                self.lin.fin_names.len(),
+                self.lin.fin_names.join(" ")
+            ),
+        );
+        for (r, name) in RIGID_BODY_STATES.iter().enumerate() {
+            let cells: Vec<String> = (0..self.lin.b.ncols())
+                .map(|c| format!("{:11.3e}", self.lin.b[(r, c)]))
+                .collect();
+            w(
+                &mut s,
+                format!(
+                    "  {name:<6}{}   bn {:10.3e} /rpm",
+                    cells.join(""),
+                    self.lin.bn[r]
+                ),
+            );
+        }
+        for (title, plane, paper_eq) in [
+            ("Steering", &self.steering, "seed eq. 14"),
+            ("Diving", &self.diving, "seed eq. 19"),
+            ("Diving with heave", &self.diving_with_heave, "seed eq. 18"),
+        ] {
+            w(&mut s, String::new());
+            w(
+                &mut s,
+                format!(
+                    "{title} model: states [{}], input {}, output {}",
+                    plane.jacobian.states.join(" "),
+                    plane.jacobian.input,
+                    plane.jacobian.output
+                ),
+            );
+            let mut models = vec![("Jacobian sub-block", &plane.jacobian)];
+            if let Some(p) = &plane.paper {
+                models.push((paper_eq, p));
+            }
+            for (label, m) in models {
+                w(&mut s, format!("  {label}:"));
+                for r in 0..m.a.nrows() {
+                    let cells: Vec<String> = (0..m.a.ncols())
+                        .map(|c| format!("{:12.4e}", m.a[(r, c)]))
+                        .collect();
+                    w(
+                        &mut s,
+                        format!(
+                            "    {:<6}{}  | {:12.4e}",
+                            m.states[r],
+                            cells.join(""),
+                            m.b[r]
+                        ),
+                    );
+                }
+                let eig: Vec<String> = m
+                    .eigenvalues()
+                    .iter()
+                    .map(|(re, im)| {
+                        if *im == 0.0 {
+                            format!("{re:.6}")
+                        } else {
+                            format!("{re:.6}{im:+.6}i")
+                        }
+                    })
+                    .collect();
+                w(&mut s, format!("    eigenvalues: {}", eig.join(", ")));
+                let sv = m.controllability_singular_values();
+                w(
+                    &mut s,
+                    format!(
+                        "    controllable: {} (controllability singular values {:.3e} .. {:.3e})",
+                        if m.is_controllable() { "yes" } else { "no" },
+                        sv.first().copied().unwrap_or(0.0),
+                        sv.last().copied().unwrap_or(0.0)
+                    ),
+                );
+            }
+        }
+        s
+    }
+}
+
+/// Run `fathom linearize`.
+pub fn run(args: &LinearizeArgs) -> Result<(), Failure> {
+    let r = report(args.vehicle, args.speed, args.depth)?;
+    let out = if args.json {
+        serde_json::to_string_pretty(&r.to_json()).map_err(Failure::run)? + "\n"
+    } else {
+        r.to_text()
+    };
+    print!("{out}");
+    Ok(())
+}
