@@ -6,6 +6,7 @@ mod eval;
 mod failure;
 mod linearize;
 mod output;
+mod run;
 mod validate;
 mod vehicle;
 
@@ -19,6 +20,8 @@ use crate::failure::Failure;
 #[derive(Debug, Parser)]
 #[command(name = "fathom", version, about, long_about = None)]
 #[command(after_help = "Examples:\n  \
+    fathom run scenes/demo.toml            (writes out/demo.rrd; open with `rerun out/demo.rrd`)\n  \
+    fathom scenes\n  \
     fathom eval --vehicle nps-auv2 --input tests/reference/npsauv_xdot.csv > xdot.csv\n  \
     fathom eval --vehicle remus100 --input states.csv --corrected\n  \
     fathom linearize --vehicle nps-auv2 --speed 1.2 --json\n  \
@@ -31,6 +34,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    Run(run::RunArgs),
+    Scenes(run::ScenesArgs),
     Eval(eval::EvalArgs),
     Linearize(linearize::LinearizeArgs),
     Validate(validate::ValidateArgs),
@@ -39,6 +44,8 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: Result<(), Failure> = match cli.command {
+        Command::Run(args) => run::run(&args),
+        Command::Scenes(args) => run::scenes(&args),
         Command::Eval(args) => eval::run(&args),
         Command::Linearize(args) => linearize::run(&args),
         Command::Validate(args) => validate::run(&args),

@@ -4,6 +4,7 @@
 
 mod eval;
 mod linearize;
+mod run;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -157,7 +157,7 @@ impl NpsAuv2 {
         d[(5, 1)] = c.N_v;
         d[(5, 3)] = c.N_p;
         d[(5, 5)] = c.N_r - c.mass * p.x_g * u0;
-        // d g / d eta at phi = theta = 0 (\[Fossen2021\] Eq. 4.6), columns x y z phi theta psi.
+        // d g / d eta at phi = theta = 0 ([Fossen2021] Eq. 4.6), columns x y z phi theta psi.
         let (w, b) = (p.weight, p.buoyancy);
         let xw = p.x_g * w - p.x_b * b;
         let yw = p.y_g * w - p.y_b * b;

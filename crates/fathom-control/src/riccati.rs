@@ -1,0 +1,88 @@
+//! The continuous-time algebraic Riccati equation.
+
+use nalgebra::DMatrix;
+
+use crate::ControlError;
+
+/// The stabilizing solution P of `A^T P + P A - P B R^-1 B^T P + Q = 0`.
+///
+/// # Method
+/// The matrix sign function of the Hamiltonian `H = [A, -B R^-1 B^T; -Q, -A^T]` by the
+/// scaled Newton iteration `Z <- (c Z + (c Z)^-1)/2`, `c = |det Z|^(-1/2n)`, then P from
+/// `[W12; W22 + I] P = -[W11 + I; W21]` in the least-squares sense (Roberts 1971; Gardiner
+/// and Laub 1986). P is symmetrised, and the residual is checked: a solution whose relative
+/// residual exceeds 1e-9 is refused.
+pub fn care(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, ControlError> {
+    let n = a.nrows();
+    let r_inv = r
+        .clone()
+        .try_inverse()
+        .ok_or(ControlError::NoRiccatiSolution {
+            reason: "R is singular",
+        })?;
+    let g = b * &r_inv * b.transpose();
+    let mut h = DMatrix::zeros(2 * n, 2 * n);
+    h.view_mut((0, 0), (n, n)).copy_from(a);
+    h.view_mut((0, n), (n, n)).copy_from(&(-&g));
+    h.view_mut((n, 0), (n, n)).copy_from(&(-q));
+    h.view_mut((n, n), (n, n)).copy_from(&(-a.transpose()));
+    let mut z = h;
+    let mut converged = false;
+    for _ in 0..200 {
+        let det = z.determinant();
+        let c = det.abs().powf(-1.0 / (2.0 * n as f64));
+        if !(c.is_finite() && c > 0.0) {
+            return Err(ControlError::NoRiccatiSolution {
+                reason: "the Hamiltonian is singular (an eigenvalue on the imaginary axis)",
+            });
+        }
+        let zi = (&z * c)
+            .try_inverse()
+            .ok_or(ControlError::NoRiccatiSolution {
+                reason: "sign iteration broke down",
+            })?;
+        let z_new = 0.5 * (&z * c + zi);
+        let change = (&z_new - &z).abs().max();
+        z = z_new;
+        if change <= 1e-14 * z.abs().max().max(1.0) {
+            converged = true;
+            break;
+        }
+    }
+    if !converged {
+        return Err(ControlError::NoRiccatiSolution {
+            reason: "sign iteration did not converge",
+        });
+    }
+    let w11 = z.view((0, 0), (n, n)).clone_owned();
+    let w12 = z.view((0, n), (n, n)).clone_owned();
+    let w21 = z.view((n, 0), (n, n)).clone_owned();
+    let w22 = z.view((n, n), (n, n)).clone_owned();
+    let eye = DMatrix::<f64>::identity(n, n);
+    let mut lhs = DMatrix::zeros(2 * n, n);
+    lhs.view_mut((0, 0), (n, n)).copy_from(&w12);
+    lhs.view_mut((n, 0), (n, n)).copy_from(&(w22 + &eye));
+    let mut rhs = DMatrix::zeros(2 * n, n);
+    rhs.view_mut((0, 0), (n, n)).copy_from(&(-(w11 + &eye)));
+    rhs.view_mut((n, 0), (n, n)).copy_from(&(-w21));
+    let p =
+        lhs.svd(true, true)
+            .solve(&rhs, 1e-14)
+            .map_err(|_| ControlError::NoRiccatiSolution {
+                reason: "least-squares solve failed",
+            })?;
+    let p = 0.5 * (&p + p.transpose());
+    let res = a.transpose() * &p + &p * a - &p * &g * &p + q;
+    let scale = (a.transpose() * &p).abs().max() + q.abs().max() + (&p * &g * &p).abs().max();
+    if !p.iter().all(|v| v.is_finite()) || res.abs().max() > 1e-9 * scale.max(1e-300) {
+        return Err(ControlError::NoRiccatiSolution {
+            reason: "residual too large",
+        });
+    }
+    Ok(p)
+}

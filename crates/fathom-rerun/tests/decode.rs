@@ -1,0 +1,83 @@
+//! A recording decoded back with rerun's own decoder holds the documented entity paths,
+//! one row per logged sample.
+
+#![allow(missing_docs, reason = "tests")]
+
+use std::collections::BTreeMap;
+use std::sync::atomic::AtomicBool;
+
+use fathom_rerun::RerunRecorder;
+use fathom_scene::SceneSource;
+use fathom_sim::{MemoryRecorder, Recorder, Scenario};
+
+const SCENE: &str = r#"
+name = "decode"
+[vehicle]
+model = "nps-auv2"
+initial = { z = 10.0 }
+[plant]
+kind = "nonlinear"
+model = "jacobian"
+speed = 1.2
+[simulation]
+duration = 5.0
+[reference.steering]
+kind = "steps"
+times = [0.0]
+values_deg = [10.0]
+[reference.diving]
+kind = "steps"
+times = [0.0]
+values = [12.0]
+[[controller]]
+name = "ude-smc"
+steering = { kind = "ude-smc", surface = [0.01, 0.08, 0.05], fin_max_deg = 20.0 }
+diving = { kind = "ude-smc", surface = [10.33, 30.16, -2.19], fin_max_deg = 20.0 }
+[[controller]]
+name = "pid"
+steering = { kind = "pid", kp = 3.8389, ki = 0.12088, kd = 4.9543, fin_max_deg = 20.0 }
+diving = { kind = "pid", kp = -0.2149, ki = -0.006446, kd = -1.7727, fin_max_deg = 20.0 }
+[output]
+log_rate = 10.0
+"#;
+
+#[test]
+fn recording_decodes_with_the_expected_entities_and_rows() {
+    let scene = SceneSource::new("decode.toml", SCENE).parse().expect("scene");
+    let sc = Scenario::build(&scene).expect("scenario");
+    let path = std::env::temp_dir().join(format!("fathom-decode-{}.rrd", std::process::id()));
+    let mut mem = MemoryRecorder::default();
+    {
+        let mut rr = RerunRecorder::to_file(&path).expect("file sink");
+        let mut recs: Vec<&mut dyn Recorder> = vec![&mut rr, &mut mem];
+        let outcome = fathom_sim::run(&sc, &mut recs, &AtomicBool::new(false), &mut |_, _| {}).expect("run");
+        assert!(outcome.failures.is_empty());
+    }
+    let samples_per_run = mem.samples.iter().filter(|(r, _)| r == "pid").count() as u64;
+    assert_eq!(samples_per_run, 51, "5 s at 10 Hz, both ends");
+
+    let file = std::io::BufReader::new(std::fs::File::open(&path).expect("rrd"));
+    let mut rows: BTreeMap<String, u64> = BTreeMap::new();
+    for msg in re_log_encoding::DecoderApp::decode_lazy(file) {
+        if let re_log_types::LogMsg::ArrowMsg(_, arrow) = msg.expect("decodes") {
+            let chunk = re_chunk::Chunk::from_arrow_msg(&arrow).expect("chunk");
+            *rows.entry(chunk.entity_path().to_string()).or_default() += chunk.num_rows() as u64;
+        }
+    }
+    let _ = std::fs::remove_file(&path);
+    for run in ["ude-smc", "pid"] {
+        for p in [
+            format!("/plots/steering/psi/{run}"),
+            format!("/plots/diving/z/{run}"),
+            format!("/plots/diving/delta_s/{run}"),
+            format!("/world/{run}/vehicle"),
+            format!("/world/{run}/trajectory"),
+        ] {
+            assert!(rows.contains_key(&p), "missing {p}; have {:?}", rows.keys().collect::<Vec<_>>());
+        }
+        // One row per sample, plus the static styling row.
+        assert_eq!(rows[&format!("/plots/diving/z/{run}")], samples_per_run + 1);
+    }
+    assert!(rows.contains_key("/plots/diving/sigma/ude-smc") && rows.contains_key("/plots/diving/uncertainty/ude-smc_e_hat"));
+    assert!(rows.contains_key("/world"), "view coordinates");
+}

@@ -1,0 +1,38 @@
+//! Finding the span of a key path in the TOML text.
+
+use std::ops::Range;
+
+use toml::de::{DeTable, DeValue};
+
+/// The span of the value at `path` (`a.b[2].c`), or of the deepest table found on the way.
+pub(crate) fn find(text: &str, path: &str) -> Option<Range<usize>> {
+    let doc = DeTable::parse(text).ok()?;
+    let mut table = doc.get_ref();
+    let mut best: Option<Range<usize>> = None;
+    let segments: Vec<&str> = path.split('.').collect();
+    for (i, seg) in segments.iter().enumerate() {
+        let (name, index) = match seg.split_once('[') {
+            Some((n, rest)) => (n, rest.trim_end_matches(']').parse::<usize>().ok()),
+            None => (*seg, None),
+        };
+        let (key, value) = table.iter().find(|(k, _)| k.get_ref().as_ref() == name)?;
+        best = Some(key.span());
+        let mut value = value;
+        if let Some(ix) = index {
+            let arr = value.get_ref().as_array()?;
+            value = arr.get(ix)?;
+            best = Some(value.span());
+        }
+        let last = i + 1 == segments.len();
+        match value.get_ref() {
+            DeValue::Table(t) if !last => table = t,
+            _ if last => {
+                // Point at the value of a plain key, at the header of a table.
+                let span = value.span();
+                return Some(if span.is_empty() { key.span() } else { span });
+            }
+            _ => return best,
+        }
+    }
+    best
+}

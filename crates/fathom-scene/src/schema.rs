@@ -1,0 +1,438 @@
+//! The scene schema. Every key is documented in `docs/SCENES.md`; units are SI and radians,
+//! except keys ending in `_deg` (degrees) and `_rpm`.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+
+/// A whole scene: one file, one run (or several compared runs, one per controller set).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// Short name, used in summaries and entity paths.
+    pub name: String,
+    /// One line on what the scene shows.
+    #[serde(default)]
+    pub description: String,
+    /// The vehicle.
+    pub vehicle: VehicleSpec,
+    /// What is simulated: the nonlinear vehicle or a linear plane model.
+    pub plant: PlantSpec,
+    /// Duration, steps, integrator and control rate.
+    pub simulation: SimulationSpec,
+    /// Reference trajectories per plane.
+    #[serde(default)]
+    pub reference: ReferenceSpec,
+    /// Disturbances, parametric uncertainty and currents.
+    #[serde(default)]
+    pub environment: EnvironmentSpec,
+    /// Controller sets; each is simulated on its own and recorded under its name.
+    #[serde(rename = "controller")]
+    pub controllers: Vec<ControllerSet>,
+    /// Output files and rates.
+    #[serde(default)]
+    pub output: OutputSpec,
+}
+
+/// Which vehicle model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum VehicleModel {
+    /// NPS AUV II (MSS npsauv.m).
+    #[serde(rename = "nps-auv2")]
+    NpsAuv2,
+    /// REMUS 100 (MSS remus100.m).
+    Remus100,
+}
+
+/// The vehicle: model, parameter overrides, initial state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleSpec {
+    /// `nps-auv2` or `remus100`.
+    pub model: VehicleModel,
+    /// Parameter overrides by name (SNAME names such as `Z_w`, or `weight`, `z_g`, ...).
+    #[serde(default)]
+    pub params: BTreeMap<String, f64>,
+    /// Initial state; unset components come from the trim at `plant.speed`.
+    #[serde(default)]
+    pub initial: InitialState,
+}
+
+/// Initial state components (SI; angles in degrees).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "the state names")]
+pub struct InitialState {
+    pub u: Option<f64>,
+    pub v: Option<f64>,
+    pub w: Option<f64>,
+    pub p: Option<f64>,
+    pub q: Option<f64>,
+    pub r: Option<f64>,
+    pub x: Option<f64>,
+    pub y: Option<f64>,
+    pub z: Option<f64>,
+    pub phi_deg: Option<f64>,
+    pub theta_deg: Option<f64>,
+    pub psi_deg: Option<f64>,
+    pub delta_r_deg: Option<f64>,
+    pub delta_s_deg: Option<f64>,
+    pub n_rpm: Option<f64>,
+}
+
+/// Linear or nonlinear plant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlantKind {
+    /// The full nonlinear 6-DOF vehicle.
+    Nonlinear,
+    /// A linear single-plane model (steering or diving) at `speed`.
+    Linear,
+}
+
+/// A control plane.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Plane {
+    /// Heading by rudder; states v, r, psi.
+    Steering,
+    /// Depth by stern plane; states q, theta, z.
+    Diving,
+}
+
+/// Which linear model: the seed paper's (eq. 14, 19) or the Jacobian sub-block.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LinearModelKind {
+    /// Seed eq. 14 (steering) and eq. 19 (diving), from the coefficients.
+    #[default]
+    Paper,
+    /// The sub-block of the numerical linearization.
+    Jacobian,
+}
+
+/// The plant.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantSpec {
+    /// `nonlinear` or `linear`.
+    pub kind: PlantKind,
+    /// For a linear plant: `steering` or `diving`.
+    pub plane: Option<Plane>,
+    /// Linear model the controllers are designed on (and, for a linear plant, simulated).
+    #[serde(default)]
+    pub model: LinearModelKind,
+    /// Trim forward speed (m/s): the linearization point and the initial speed.
+    pub speed: f64,
+    /// Propeller command (rpm); default: the trim propeller speed.
+    pub propeller_rpm: Option<f64>,
+}
+
+/// Time integrators.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IntegratorKind {
+    /// Classic fixed-step RK4.
+    #[default]
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4) over each step.
+    Dopri5,
+}
+
+fn default_step() -> f64 {
+    0.01
+}
+fn default_rtol() -> f64 {
+    1e-8
+}
+fn default_atol() -> f64 {
+    1e-10
+}
+
+/// Duration and rates.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// Simulated time (s).
+    pub duration: f64,
+    /// Integrator step (s); for `dopri5` the interval it must reach.
+    #[serde(default = "default_step")]
+    pub step: f64,
+    /// `rk4` or `dopri5`.
+    #[serde(default)]
+    pub integrator: IntegratorKind,
+    /// Control period (s), a whole multiple of `step`; default `step`.
+    pub control_period: Option<f64>,
+    /// Relative tolerance of `dopri5`.
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance of `dopri5`.
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+}
+
+impl SimulationSpec {
+    /// The control period (s).
+    pub fn control_period(&self) -> f64 {
+        self.control_period.unwrap_or(self.step)
+    }
+}
+
+/// References per plane.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceSpec {
+    /// Heading reference (psi, rad or `_deg`).
+    pub steering: Option<Reference>,
+    /// Depth reference (z, m).
+    pub diving: Option<Reference>,
+}
+
+/// Reference shapes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ReferenceKind {
+    /// A constant `value`.
+    Constant,
+    /// Piecewise constant: `values[i]` from `times[i]` on.
+    Steps,
+    /// `offset + amplitude sin(2 pi t / period)`.
+    Sine,
+}
+
+/// A reference signal, passed through the plane's prefilter.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct Reference {
+    pub kind: ReferenceKind,
+    pub value: Option<f64>,
+    pub value_deg: Option<f64>,
+    #[serde(default)]
+    pub times: Vec<f64>,
+    #[serde(default)]
+    pub values: Vec<f64>,
+    #[serde(default)]
+    pub values_deg: Vec<f64>,
+    pub amplitude: Option<f64>,
+    pub amplitude_deg: Option<f64>,
+    pub period: Option<f64>,
+    pub offset: Option<f64>,
+    pub offset_deg: Option<f64>,
+    /// Bandwidth of the fourth-order prefilter (rad/s).
+    pub prefilter_omega: Option<f64>,
+}
+
+impl Reference {
+    /// Value at time t in SI units (rad or m).
+    pub fn at(&self, t: f64) -> f64 {
+        let deg =
+            |rad: Option<f64>, deg: Option<f64>| rad.or(deg.map(f64::to_radians)).unwrap_or(0.0);
+        match self.kind {
+            ReferenceKind::Constant => deg(self.value, self.value_deg),
+            ReferenceKind::Steps => {
+                let values: Vec<f64> = if self.values.is_empty() {
+                    self.values_deg.iter().map(|v| v.to_radians()).collect()
+                } else {
+                    self.values.clone()
+                };
+                let i = self.times.partition_point(|&ti| ti <= t);
+                if i == 0 {
+                    values.first().copied().unwrap_or(0.0)
+                } else {
+                    values[i - 1]
+                }
+            }
+            ReferenceKind::Sine => {
+                let a = deg(self.amplitude, self.amplitude_deg);
+                let o = deg(self.offset, self.offset_deg);
+                let period = self.period.unwrap_or(1.0);
+                o + a * (2.0 * std::f64::consts::PI * t / period).sin()
+            }
+        }
+    }
+}
+
+/// Disturbances, uncertainty and currents.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvironmentSpec {
+    /// Sinusoidal matched disturbance `amplitude sin(omega t)` (an equivalent fin angle).
+    pub disturbance: Option<Disturbance>,
+    /// Parametric uncertainty of the hydrodynamic parameters.
+    pub uncertainty: Option<Uncertainty>,
+    /// Constant ocean current (nonlinear plant).
+    pub current: Option<CurrentSpec>,
+}
+
+/// `d = amplitude sin(omega t)`, added to the fin input (seed eq. 56, Assumption 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Disturbance {
+    /// Amplitude (rad of equivalent fin angle).
+    pub amplitude: f64,
+    /// Angular frequency (rad/s).
+    pub omega: f64,
+}
+
+/// Named perturbation patterns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum UncertaintyPattern {
+    /// Damping and control effectiveness reduced, couplings increased (see docs/PAPER.md).
+    #[default]
+    Adverse,
+    /// Each entry scaled by `1 + delta`, delta uniform in [-p, p] from `seed`.
+    Random,
+}
+
+/// Parametric uncertainty of `percent` on the hydrodynamic entries.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Uncertainty {
+    /// Size (%).
+    pub percent: f64,
+    /// `adverse` (default) or `random`.
+    #[serde(default)]
+    pub pattern: UncertaintyPattern,
+    /// Seed of the `random` pattern.
+    #[serde(default)]
+    pub seed: u64,
+}
+
+/// A constant ocean current.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CurrentSpec {
+    /// Horizontal speed (m/s).
+    pub speed: f64,
+    /// Direction it flows towards, from north (deg).
+    #[serde(default)]
+    pub direction_deg: f64,
+    /// Vertical component (m/s, down positive).
+    #[serde(default)]
+    pub vertical: f64,
+}
+
+/// Controller kinds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControllerKind {
+    /// Seed eq. 30 + 31 + 39.
+    UdeSmc,
+    /// Seed eq. 55.
+    Smc,
+    /// Seed eq. 54.
+    Pid,
+    /// A fin command schedule (`times`, `values` or `values_deg`).
+    OpenLoop,
+}
+
+/// One controller set: a controller per plane, simulated together.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerSet {
+    /// Name, the entity path segment in the recording.
+    pub name: String,
+    /// Steering controller.
+    pub steering: Option<ControllerSpec>,
+    /// Diving controller.
+    pub diving: Option<ControllerSpec>,
+}
+
+/// One plane's controller.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct ControllerSpec {
+    pub kind: ControllerKind,
+    /// Sliding surface S, given.
+    pub surface: Option<[f64; 3]>,
+    /// Sliding surface designed by LQR with these state weights.
+    pub surface_lqr: Option<[f64; 3]>,
+    pub k: Option<f64>,
+    pub tau: Option<f64>,
+    pub rho: Option<f64>,
+    pub boundary_layer: Option<f64>,
+    #[serde(default)]
+    pub paper_form: bool,
+    pub kp: Option<f64>,
+    pub ki: Option<f64>,
+    pub kd: Option<f64>,
+    pub derivative_filter: Option<f64>,
+    /// Fin limit (rad); default 0.5.
+    pub fin_max: Option<f64>,
+    /// Fin limit (deg).
+    pub fin_max_deg: Option<f64>,
+    /// Fin rate limit (deg/s); default none.
+    pub fin_rate_deg: Option<f64>,
+    #[serde(default)]
+    pub times: Vec<f64>,
+    #[serde(default)]
+    pub values: Vec<f64>,
+    #[serde(default)]
+    pub values_deg: Vec<f64>,
+}
+
+impl ControllerSpec {
+    /// The fin limit (rad).
+    pub fn fin_max(&self) -> f64 {
+        self.fin_max
+            .or(self.fin_max_deg.map(f64::to_radians))
+            .unwrap_or(0.5)
+    }
+
+    /// The open-loop command at time t (rad).
+    pub fn schedule(&self, t: f64) -> f64 {
+        let i = self.times.partition_point(|&ti| ti <= t);
+        let pick = |v: &[f64]| {
+            if i == 0 {
+                v.first().copied()
+            } else {
+                v.get(i - 1).copied()
+            }
+        };
+        pick(&self.values)
+            .or(pick(&self.values_deg).map(f64::to_radians))
+            .unwrap_or(0.0)
+    }
+}
+
+fn default_log_rate() -> f64 {
+    20.0
+}
+fn default_settle() -> f64 {
+    60.0
+}
+
+/// Output files.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputSpec {
+    /// Rerun recording (.rrd).
+    pub recording: Option<PathBuf>,
+    /// CSV of the logged signals.
+    pub csv: Option<PathBuf>,
+    /// Metrics (JSON).
+    pub metrics: Option<PathBuf>,
+    /// Logging rate (Hz).
+    #[serde(default = "default_log_rate")]
+    pub log_rate: f64,
+    /// Time after each reference change excluded from the tracking-error metrics (s).
+    #[serde(default = "default_settle")]
+    pub settle: f64,
+}
+
+impl Default for OutputSpec {
+    fn default() -> Self {
+        Self {
+            recording: None,
+            csv: None,
+            metrics: None,
+            log_rate: default_log_rate(),
+            settle: default_settle(),
+        }
+    }
+}

@@ -1,0 +1,337 @@
+//! Range and consistency checks; each failure names its key path.
+
+use crate::{ControllerKind, ControllerSpec, Plane, PlantKind, Reference, ReferenceKind, Scene};
+
+type Check = Result<(), (String, String)>;
+
+fn positive(path: &str, v: f64, what: &str) -> Check {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err((
+            path.to_owned(),
+            format!("{what} must be a finite number > 0, got {v}"),
+        ))
+    }
+}
+
+pub(crate) fn validate(s: &Scene) -> Check {
+    let sim = &s.simulation;
+    positive("simulation.duration", sim.duration, "the duration (s)")?;
+    positive("simulation.step", sim.step, "the step (s)")?;
+    if let Some(cp) = sim.control_period {
+        positive("simulation.control_period", cp, "the control period (s)")?;
+        if cp < sim.step * (1.0 - 1e-9) {
+            return Err((
+                "simulation.control_period".into(),
+                format!(
+                    "the control period ({cp} s) is shorter than the step ({} s)",
+                    sim.step
+                ),
+            ));
+        }
+        let ratio = cp / sim.step;
+        if (ratio - ratio.round()).abs() > 1e-6 {
+            return Err((
+                "simulation.control_period".into(),
+                format!(
+                    "the control period ({cp} s) must be a whole multiple of the step ({} s)",
+                    sim.step
+                ),
+            ));
+        }
+    }
+    positive("simulation.rtol", sim.rtol, "rtol")?;
+    positive("simulation.atol", sim.atol, "atol")?;
+    positive("plant.speed", s.plant.speed, "the trim speed (m/s)")?;
+    if let Some(n) = s.plant.propeller_rpm
+        && !n.is_finite()
+    {
+        return Err((
+            "plant.propeller_rpm".into(),
+            "must be a finite number (rpm)".into(),
+        ));
+    }
+    if s.plant.kind == PlantKind::Linear && s.plant.plane.is_none() {
+        return Err((
+            "plant.kind".into(),
+            "a linear plant needs `plane = \"steering\"` or `\"diving\"`".into(),
+        ));
+    }
+    if s.controllers.is_empty() {
+        return Err(("name".into(), "the scene has no [[controller]]".into()));
+    }
+    for (i, c) in s.controllers.iter().enumerate() {
+        let base = format!("controller[{i}]");
+        if c.name.is_empty() || c.name.contains(['/', ' ']) {
+            return Err((
+                format!("{base}.name"),
+                "a name without spaces or `/` is needed".into(),
+            ));
+        }
+        if s.controllers[..i].iter().any(|o| o.name == c.name) {
+            return Err((
+                format!("{base}.name"),
+                format!("the name `{}` is used twice", c.name),
+            ));
+        }
+        for (plane, spec) in [(Plane::Steering, &c.steering), (Plane::Diving, &c.diving)] {
+            let pname = match plane {
+                Plane::Steering => "steering",
+                Plane::Diving => "diving",
+            };
+            let path = format!("{base}.{pname}");
+            match spec {
+                Some(spec) => {
+                    if s.plant.kind == PlantKind::Linear && s.plant.plane != Some(plane) {
+                        return Err((
+                            path,
+                            format!(
+                                "the plant is linear in the other plane; remove this {pname} controller"
+                            ),
+                        ));
+                    }
+                    controller(&path, spec)?;
+                    if spec.kind != ControllerKind::OpenLoop {
+                        let reference = match plane {
+                            Plane::Steering => &s.reference.steering,
+                            Plane::Diving => &s.reference.diving,
+                        };
+                        if reference.is_none() {
+                            return Err((
+                                path,
+                                format!(
+                                    "a closed-loop {pname} controller needs [reference.{pname}]"
+                                ),
+                            ));
+                        }
+                    }
+                }
+                None => {
+                    if s.plant.kind == PlantKind::Linear && s.plant.plane == Some(plane) {
+                        return Err((
+                            base.clone(),
+                            format!("the linear {pname} plant needs a {pname} controller here"),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    for (name, r) in [
+        ("steering", &s.reference.steering),
+        ("diving", &s.reference.diving),
+    ] {
+        if let Some(r) = r {
+            reference(&format!("reference.{name}"), r)?;
+        }
+    }
+    let env = &s.environment;
+    if let Some(d) = env.disturbance
+        && !(d.amplitude.is_finite() && d.omega.is_finite())
+    {
+        return Err((
+            "environment.disturbance".into(),
+            "amplitude and omega must be finite".into(),
+        ));
+    }
+    if let Some(u) = env.uncertainty
+        && !(u.percent.is_finite() && (0.0..100.0).contains(&u.percent))
+    {
+        return Err((
+            "environment.uncertainty.percent".into(),
+            format!("must be in [0, 100), got {}", u.percent),
+        ));
+    }
+    if let Some(c) = env.current
+        && !(c.speed.is_finite()
+            && c.speed >= 0.0
+            && c.direction_deg.is_finite()
+            && c.vertical.is_finite())
+    {
+        return Err((
+            "environment.current".into(),
+            "speed >= 0 and finite direction_deg, vertical are needed".into(),
+        ));
+    }
+    positive(
+        "output.log_rate",
+        s.output.log_rate,
+        "the logging rate (Hz)",
+    )?;
+    if !(s.output.settle.is_finite() && s.output.settle >= 0.0) {
+        return Err(("output.settle".into(), "must be >= 0 s".into()));
+    }
+    Ok(())
+}
+
+fn controller(path: &str, c: &ControllerSpec) -> Check {
+    if c.fin_max.is_some() && c.fin_max_deg.is_some() {
+        return Err((
+            format!("{path}.fin_max"),
+            "give fin_max or fin_max_deg, not both".into(),
+        ));
+    }
+    positive(
+        &format!("{path}.fin_max"),
+        c.fin_max(),
+        "the fin limit (saturation)",
+    )?;
+    if let Some(r) = c.fin_rate_deg {
+        positive(
+            &format!("{path}.fin_rate_deg"),
+            r,
+            "the fin rate limit (deg/s)",
+        )?;
+    }
+    match c.kind {
+        ControllerKind::UdeSmc | ControllerKind::Smc => {
+            match (c.surface, c.surface_lqr) {
+                (Some(_), Some(_)) => {
+                    return Err((
+                        format!("{path}.surface_lqr"),
+                        "give surface or surface_lqr, not both".into(),
+                    ));
+                }
+                (None, None) => {
+                    return Err((format!("{path}.kind"), "a sliding-mode controller needs `surface = [..]` or `surface_lqr = [q1, q2, q3]`".into()));
+                }
+                (Some(s), None) => {
+                    if s.iter().any(|v| !v.is_finite()) {
+                        return Err((format!("{path}.surface"), "entries must be finite".into()));
+                    }
+                }
+                (None, Some(q)) => {
+                    if q.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+                        return Err((
+                            format!("{path}.surface_lqr"),
+                            "LQR weights must be finite and > 0".into(),
+                        ));
+                    }
+                }
+            }
+            if let Some(k) = c.k {
+                positive(&format!("{path}.k"), k, "the reaching gain K (1/s)")?;
+            }
+            if c.kind == ControllerKind::UdeSmc {
+                if let Some(t) = c.tau {
+                    positive(
+                        &format!("{path}.tau"),
+                        t,
+                        "the UDE filter time constant tau (s)",
+                    )?;
+                }
+            } else {
+                match c.rho {
+                    Some(r) if r.is_finite() && r >= 0.0 => {}
+                    Some(r) => {
+                        return Err((format!("{path}.rho"), format!("must be >= 0, got {r}")));
+                    }
+                    None => {
+                        return Err((
+                            format!("{path}.kind"),
+                            "SMC needs `rho`, the bound on the lumped uncertainty (rad)".into(),
+                        ));
+                    }
+                }
+                if let Some(b) = c.boundary_layer {
+                    positive(&format!("{path}.boundary_layer"), b, "the boundary layer")?;
+                }
+            }
+        }
+        ControllerKind::Pid => {
+            for (name, v) in [("kp", c.kp), ("ki", c.ki), ("kd", c.kd)] {
+                match v {
+                    Some(v) if v.is_finite() => {}
+                    Some(v) => {
+                        return Err((format!("{path}.{name}"), format!("must be finite, got {v}")));
+                    }
+                    None => return Err((format!("{path}.kind"), format!("PID needs `{name}`"))),
+                }
+            }
+            if let Some(t) = c.derivative_filter {
+                positive(
+                    &format!("{path}.derivative_filter"),
+                    t,
+                    "the derivative filter time constant (s)",
+                )?;
+            }
+        }
+        ControllerKind::OpenLoop => {
+            let n = c.values.len().max(c.values_deg.len());
+            if n == 0 || (!c.values.is_empty() && !c.values_deg.is_empty()) {
+                return Err((
+                    format!("{path}.values"),
+                    "an open-loop schedule needs `values` (rad) or `values_deg`, not both".into(),
+                ));
+            }
+            if c.times.len() != n {
+                return Err((
+                    format!("{path}.times"),
+                    format!("{} times for {n} values", c.times.len()),
+                ));
+            }
+            times(&format!("{path}.times"), &c.times)?;
+        }
+    }
+    Ok(())
+}
+
+fn times(path: &str, t: &[f64]) -> Check {
+    if t.iter().any(|v| !v.is_finite()) || t.windows(2).any(|w| w[1] <= w[0]) {
+        return Err((
+            path.to_owned(),
+            "times must be finite and increasing".into(),
+        ));
+    }
+    Ok(())
+}
+
+fn reference(path: &str, r: &Reference) -> Check {
+    if let Some(w) = r.prefilter_omega {
+        positive(
+            &format!("{path}.prefilter_omega"),
+            w,
+            "the prefilter bandwidth (rad/s)",
+        )?;
+    }
+    match r.kind {
+        ReferenceKind::Constant => {
+            if r.value.is_some() == r.value_deg.is_some() {
+                return Err((
+                    format!("{path}.kind"),
+                    "a constant reference needs `value` or `value_deg`".into(),
+                ));
+            }
+        }
+        ReferenceKind::Steps => {
+            let n = r.values.len().max(r.values_deg.len());
+            if n == 0 || (!r.values.is_empty() && !r.values_deg.is_empty()) {
+                return Err((
+                    format!("{path}.values"),
+                    "steps need `values` or `values_deg`, not both".into(),
+                ));
+            }
+            if r.times.len() != n {
+                return Err((
+                    format!("{path}.times"),
+                    format!("{} times for {n} values", r.times.len()),
+                ));
+            }
+            times(&format!("{path}.times"), &r.times)?;
+        }
+        ReferenceKind::Sine => {
+            if r.amplitude.is_some() == r.amplitude_deg.is_some() {
+                return Err((
+                    format!("{path}.kind"),
+                    "a sine needs `amplitude` or `amplitude_deg`".into(),
+                ));
+            }
+            match r.period {
+                Some(p) => positive(&format!("{path}.period"), p, "the period (s)")?,
+                None => return Err((format!("{path}.kind"), "a sine needs `period` (s)".into())),
+            }
+        }
+    }
+    Ok(())
+}

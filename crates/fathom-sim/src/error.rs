@@ -1,0 +1,58 @@
+use fathom_control::ControlError;
+use fathom_model::ModelError;
+
+use crate::recorder::RecordError;
+
+/// Why a scenario could not be built or a run stopped.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    /// A scene value the simulator cannot use; `key` is the dotted path in the scene file.
+    #[error("{key}: {message}")]
+    Scene {
+        /// Dotted key path (`plant.speed`).
+        key: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The simulation diverged: time and state where it blew up.
+    #[error("the run `{run}` diverged at t = {t_secs:.3} s: {reason}; state: {state}")]
+    Diverged {
+        /// The controller set.
+        run: String,
+        /// Time (s).
+        t_secs: f64,
+        /// What went out of bounds.
+        reason: String,
+        /// The state, as `name = value` pairs.
+        state: String,
+    },
+    /// The model failed during the run.
+    #[error("the run `{run}` failed at t = {t_secs:.3} s")]
+    Model {
+        /// The controller set.
+        run: String,
+        /// Time (s).
+        t_secs: f64,
+        /// The model's error.
+        #[source]
+        source: ModelError,
+    },
+    /// A controller could not be designed.
+    #[error("{key}: {source}")]
+    Control {
+        /// Dotted key path of the controller.
+        key: String,
+        /// The design error.
+        #[source]
+        source: ControlError,
+    },
+    /// A recorder failed.
+    #[error("recording failed")]
+    Record(#[from] RecordError),
+    /// The run was interrupted (Ctrl-C) at this time.
+    #[error("interrupted at t = {t_secs:.3} s")]
+    Interrupted {
+        /// Time (s).
+        t_secs: f64,
+    },
+}

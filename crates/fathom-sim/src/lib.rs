@@ -1,0 +1,21 @@
+//! The fathom simulator: builds a scenario from a validated scene, runs it closed-loop, and
+//! streams samples to recorders.
+//!
+//! Per step: sensors (the plane states) -> controllers (once per control period, zero-order
+//! hold) -> fin limits -> plant (the nonlinear vehicle or a linear plane model, integrated
+//! over the step) -> recorders (at the logging rate). A run is single-threaded and
+//! deterministic: the same scene gives bit-identical samples.
+
+mod error;
+pub mod metrics;
+pub mod recorder;
+pub mod runner;
+pub mod scenario;
+
+pub use error::SimError;
+pub use metrics::{PlaneMetrics, RunMetrics};
+pub use recorder::{
+    CsvRecorder, MemoryRecorder, PlaneSample, RecordError, Recorder, RunInfo, Sample, VehicleSample,
+};
+pub use runner::{RunOutcome, run};
+pub use scenario::Scenario;

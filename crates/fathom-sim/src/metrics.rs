@@ -1,0 +1,214 @@
+//! Tracking and control metrics of a run, accumulated once per control period.
+//!
+//! A *segment* starts at t = 0 and at every change of a piecewise-constant raw reference (a
+//! depth step). The tracking-error statistics (against the prefiltered reference `y_d` the
+//! controller tracks) skip the first `settle` seconds of each segment; the step statistics
+//! (overshoot, settling time, steady-state error) are per segment, measured against the
+//! raw reference and the step size `r_new - y(start)`.
+
+use serde::Serialize;
+
+/// Metrics of one plane of one run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlaneMetrics {
+    /// RMS tracking error `y - y_d` (against the prefiltered reference the controller is
+    /// given) outside the settling windows (rad or m).
+    pub rms_error: f64,
+    /// Largest `|y - y_d|` outside the settling windows.
+    pub max_error: f64,
+    /// Integral of `|y - y_d|` over the whole run (rad s or m s).
+    pub iae: f64,
+    /// Overshoot of each step beyond its target, in % of the step (0 if none).
+    pub overshoot_pct: Vec<f64>,
+    /// Time from each step to the last entry into the 2 % band (s); NaN if never settled.
+    pub settling_time: Vec<f64>,
+    /// Mean `|y - y_ref|` over the last 10 % of each segment.
+    pub steady_state_error: Vec<f64>,
+    /// Integral of `u^2` (rad^2 s).
+    pub control_energy: f64,
+    /// Sum of `|u_k - u_(k-1)|` (rad): the chattering measure.
+    pub control_total_variation: f64,
+    /// Time with the fin at its limit (s).
+    pub time_saturated: f64,
+    /// RMS of the true lumped uncertainty e (rad).
+    pub rms_e: f64,
+    /// RMS of `e - e_hat` (rad); NaN for controllers without an estimate.
+    pub rms_e_minus_e_hat: f64,
+}
+
+/// Metrics of a run, per plane.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunMetrics {
+    /// Controller set.
+    pub controller: String,
+    /// Steering metrics.
+    pub steering: Option<PlaneMetrics>,
+    /// Diving metrics.
+    pub diving: Option<PlaneMetrics>,
+    /// Simulated time (s): shorter than the scene's if the run stopped early.
+    pub simulated_secs: f64,
+}
+
+#[derive(Debug, Clone)]
+struct Segment {
+    start: f64,
+    target: f64,
+    step: f64,
+    peak_beyond: f64,
+    last_outside: f64,
+    samples: Vec<(f64, f64)>,
+}
+
+/// Accumulates [`PlaneMetrics`] sample by sample.
+#[derive(Debug, Clone)]
+pub struct PlaneAccumulator {
+    stepwise: bool,
+    settle: f64,
+    period: f64,
+    limit: f64,
+    n_track: usize,
+    sum_sq: f64,
+    max_error: f64,
+    iae: f64,
+    energy: f64,
+    tv: f64,
+    saturated: f64,
+    sum_e: f64,
+    sum_de: f64,
+    n: usize,
+    has_estimate: bool,
+    last_u: Option<f64>,
+    last_ref: Option<f64>,
+    segments: Vec<Segment>,
+}
+
+impl PlaneAccumulator {
+    /// Metrics with the settling window `settle` (s), control period (s), fin limit (rad).
+    /// `stepwise`: the reference is piecewise constant, so each change starts a segment; a
+    /// continuous reference (a sine) is one segment from t = 0.
+    pub fn new(settle: f64, period: f64, limit: f64, stepwise: bool) -> Self {
+        Self {
+            stepwise,
+            settle,
+            period,
+            limit,
+            n_track: 0,
+            sum_sq: 0.0,
+            max_error: 0.0,
+            iae: 0.0,
+            energy: 0.0,
+            tv: 0.0,
+            saturated: 0.0,
+            sum_e: 0.0,
+            sum_de: 0.0,
+            n: 0,
+            has_estimate: false,
+            last_u: None,
+            last_ref: None,
+            segments: Vec::new(),
+        }
+    }
+
+    /// One control instant: time, output, raw reference, prefiltered reference, applied
+    /// input, e and e_hat.
+    #[expect(clippy::too_many_arguments, reason = "one sample of each signal")]
+    pub fn add(&mut self, t: f64, y: f64, y_ref: f64, y_d: f64, u: f64, e: f64, e_hat: f64) {
+        let changed = match self.last_ref {
+            None => true,
+            Some(r) => self.stepwise && (r - y_ref).abs() > 1e-12,
+        };
+        if changed {
+            self.segments.push(Segment {
+                start: t,
+                target: y_ref,
+                step: if self.stepwise { y_ref - y } else { 0.0 },
+                peak_beyond: 0.0,
+                last_outside: t,
+                samples: Vec::new(),
+            });
+        }
+        self.last_ref = Some(y_ref);
+        let err = y - y_ref;
+        let track = y - y_d;
+        let seg = self.segments.last_mut().expect("a segment was pushed");
+        if t - seg.start >= self.settle {
+            self.n_track += 1;
+            self.sum_sq += track * track;
+            self.max_error = self.max_error.max(track.abs());
+        }
+        if seg.step.abs() > 1e-12 {
+            seg.peak_beyond = seg.peak_beyond.max((y - seg.target) * seg.step.signum());
+            if err.abs() > 0.02 * seg.step.abs() {
+                seg.last_outside = t;
+            }
+        }
+        seg.samples.push((t, err.abs()));
+        self.iae += track.abs() * self.period;
+        self.energy += u * u * self.period;
+        if let Some(prev) = self.last_u {
+            self.tv += (u - prev).abs();
+        }
+        self.last_u = Some(u);
+        if u.abs() >= self.limit * (1.0 - 1e-9) {
+            self.saturated += self.period;
+        }
+        self.n += 1;
+        self.sum_e += e * e;
+        if !e_hat.is_nan() {
+            self.has_estimate = true;
+            self.sum_de += (e - e_hat).powi(2);
+        }
+    }
+
+    /// The metrics so far.
+    pub fn finish(&self, t_end: f64) -> PlaneMetrics {
+        let n = self.n.max(1) as f64;
+        let mut overshoot = Vec::new();
+        let mut settling = Vec::new();
+        let mut steady = Vec::new();
+        for (i, s) in self.segments.iter().enumerate() {
+            let end = self.segments.get(i + 1).map_or(t_end, |n| n.start);
+            if s.step.abs() > 1e-12 {
+                overshoot.push(100.0 * s.peak_beyond.max(0.0) / s.step.abs());
+                settling.push(if end - s.last_outside > 0.1 * (end - s.start) {
+                    s.last_outside - s.start
+                } else {
+                    f64::NAN
+                });
+            }
+            let tail_from = end - 0.1 * (end - s.start);
+            let tail: Vec<f64> = s
+                .samples
+                .iter()
+                .filter(|(t, _)| *t >= tail_from)
+                .map(|(_, e)| *e)
+                .collect();
+            steady.push(if tail.is_empty() {
+                f64::NAN
+            } else {
+                tail.iter().sum::<f64>() / tail.len() as f64
+            });
+        }
+        PlaneMetrics {
+            rms_error: if self.n_track > 0 {
+                (self.sum_sq / self.n_track as f64).sqrt()
+            } else {
+                f64::NAN
+            },
+            max_error: self.max_error,
+            iae: self.iae,
+            overshoot_pct: overshoot,
+            settling_time: settling,
+            steady_state_error: steady,
+            control_energy: self.energy,
+            control_total_variation: self.tv,
+            time_saturated: self.saturated,
+            rms_e: (self.sum_e / n).sqrt(),
+            rms_e_minus_e_hat: if self.has_estimate {
+                (self.sum_de / n).sqrt()
+            } else {
+                f64::NAN
+            },
+        }
+    }
+}

@@ -1,0 +1,262 @@
+//! What a run produces, sample by sample, and the recorders that store it.
+
+use std::io::Write;
+
+/// One plane's signals at a logging instant (SI, rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlaneSample {
+    /// Plane state: `[v r psi]` or `[q theta z]`.
+    pub x: [f64; 3],
+    /// Prefiltered reference state `x_d`.
+    pub x_d: [f64; 3],
+    /// The raw reference of the output (before the prefilter).
+    pub y_ref: f64,
+    /// Controller command before limits (rad).
+    pub u_cmd: f64,
+    /// Fin command after limits (rad).
+    pub u: f64,
+    /// Sliding surface (NaN when the controller has none).
+    pub sigma: f64,
+    /// True lumped uncertainty e (rad), see `docs/PAPER.md`.
+    pub e: f64,
+    /// Its estimate e_hat (NaN when the controller has none).
+    pub e_hat: f64,
+}
+
+/// The vehicle's pose and actuators (nonlinear plant).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleSample {
+    /// `[x y z phi theta psi]` (m, rad).
+    pub eta: [f64; 6],
+    /// `[u v w p q r]` (m/s, rad/s).
+    pub nu: [f64; 6],
+    /// Actual fin deflections `[delta_r delta_s delta_bp delta_bs]` (rad).
+    pub fins: [f64; 4],
+    /// Propeller speed (rpm).
+    pub n_rpm: f64,
+}
+
+/// Everything logged at one instant of one run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time (s).
+    pub t: f64,
+    /// Integration step index.
+    pub step: u64,
+    /// Steering plane, when controlled or simulated.
+    pub steering: Option<PlaneSample>,
+    /// Diving plane.
+    pub diving: Option<PlaneSample>,
+    /// The vehicle (nonlinear plant only).
+    pub vehicle: Option<VehicleSample>,
+}
+
+/// What a recorder is told before the first sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunInfo {
+    /// Scene name.
+    pub scene: String,
+    /// Vehicle name (`nps-auv2`, `remus100`).
+    pub vehicle: &'static str,
+    /// Hull length and diameter (m), for the 3D view.
+    pub hull: (f64, f64),
+    /// The controller sets, in order.
+    pub runs: Vec<String>,
+    /// Which planes are logged.
+    pub steering: bool,
+    /// Which planes are logged.
+    pub diving: bool,
+    /// `true` when the plant is a linear plane model (no 3D pose).
+    pub linear: bool,
+}
+
+/// A recorder failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// Writing failed.
+    #[error("cannot write the {what}")]
+    Io {
+        /// Which output.
+        what: &'static str,
+        /// Cause.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A recording backend failed.
+    #[error("the {what} failed")]
+    Backend {
+        /// Which backend.
+        what: &'static str,
+        /// Cause.
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
+    },
+}
+
+/// A sink for samples. Called from the single simulation thread, in time order per run.
+pub trait Recorder {
+    /// Before the first sample.
+    fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError>;
+    /// One sample of the run `run`.
+    fn record(&mut self, run: &str, sample: &Sample) -> Result<(), RecordError>;
+    /// A discrete event (a collision, the run stopping early).
+    fn event(&mut self, run: &str, t: f64, message: &str) -> Result<(), RecordError> {
+        let _ = (run, t, message);
+        Ok(())
+    }
+    /// After the last sample (also after a failed run, with what was simulated).
+    fn finish(&mut self) -> Result<(), RecordError>;
+}
+
+/// Keeps every sample in memory (tests, metrics, plots).
+#[derive(Debug, Default, Clone)]
+pub struct MemoryRecorder {
+    /// The run info.
+    pub info: Option<RunInfo>,
+    /// `(run, sample)` in order.
+    pub samples: Vec<(String, Sample)>,
+    /// `(run, t, message)`.
+    pub events: Vec<(String, f64, String)>,
+}
+
+impl Recorder for MemoryRecorder {
+    fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
+        self.info = Some(info.clone());
+        Ok(())
+    }
+    fn record(&mut self, run: &str, sample: &Sample) -> Result<(), RecordError> {
+        self.samples.push((run.to_owned(), *sample));
+        Ok(())
+    }
+    fn event(&mut self, run: &str, t: f64, message: &str) -> Result<(), RecordError> {
+        self.events.push((run.to_owned(), t, message.to_owned()));
+        Ok(())
+    }
+    fn finish(&mut self) -> Result<(), RecordError> {
+        Ok(())
+    }
+}
+
+const PLANE_COLUMNS: [&str; 12] = [
+    "x1", "x2", "x3", "x1_d", "x2_d", "x3_d", "y_ref", "u_cmd", "u", "sigma", "e", "e_hat",
+];
+
+/// CSV of the logged signals: one row per sample, a `controller` column, then per plane
+/// `<plane>_<state>` ... and the vehicle's pose. Angles in rad, SI units; empty where a
+/// value does not exist (no sigma for PID).
+pub struct CsvRecorder<W: Write> {
+    out: W,
+    steering: bool,
+    diving: bool,
+    vehicle: bool,
+}
+
+impl<W: Write> CsvRecorder<W> {
+    /// A recorder writing to `out` (the caller chooses the file and renames it when done).
+    pub fn new(out: W) -> Self {
+        Self {
+            out,
+            steering: false,
+            diving: false,
+            vehicle: false,
+        }
+    }
+
+    /// The writer back, after `finish`.
+    pub fn into_inner(self) -> W {
+        self.out
+    }
+
+    fn io(e: std::io::Error) -> RecordError {
+        RecordError::Io {
+            what: "CSV file",
+            source: e,
+        }
+    }
+}
+
+fn plane_names(plane: &str) -> [&'static str; 3] {
+    if plane == "steering" {
+        ["v", "r", "psi"]
+    } else {
+        ["q", "theta", "z"]
+    }
+}
+
+fn fmt_value(v: f64) -> String {
+    if v.is_nan() {
+        String::new()
+    } else {
+        format!("{v}")
+    }
+}
+
+impl<W: Write> Recorder for CsvRecorder<W> {
+    fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
+        self.steering = info.steering;
+        self.diving = info.diving;
+        self.vehicle = !info.linear;
+        let mut cols = vec!["controller".to_owned(), "t".to_owned()];
+        for (on, plane) in [(self.steering, "steering"), (self.diving, "diving")] {
+            if on {
+                let names = plane_names(plane);
+                for c in PLANE_COLUMNS {
+                    let c = match c {
+                        "x1" | "x2" | "x3" => {
+                            names[c[1..].parse::<usize>().unwrap_or(1) - 1].to_owned()
+                        }
+                        "x1_d" | "x2_d" | "x3_d" => {
+                            format!("{}_d", names[c[1..2].parse::<usize>().unwrap_or(1) - 1])
+                        }
+                        other => other.to_owned(),
+                    };
+                    cols.push(format!("{plane}_{c}"));
+                }
+            }
+        }
+        if self.vehicle {
+            for c in [
+                "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r", "delta_r",
+                "delta_s", "delta_bp", "delta_bs", "n_rpm",
+            ] {
+                cols.push(format!("vehicle_{c}"));
+            }
+        }
+        writeln!(self.out, "{}", cols.join(",")).map_err(Self::io)
+    }
+
+    fn record(&mut self, run: &str, s: &Sample) -> Result<(), RecordError> {
+        let mut row = vec![run.to_owned(), format!("{}", s.t)];
+        for (on, p) in [(self.steering, &s.steering), (self.diving, &s.diving)] {
+            if on {
+                match p {
+                    Some(p) => {
+                        for v in
+                            p.x.iter()
+                                .chain(&p.x_d)
+                                .chain(&[p.y_ref, p.u_cmd, p.u, p.sigma, p.e, p.e_hat])
+                        {
+                            row.push(fmt_value(*v));
+                        }
+                    }
+                    None => row.extend(std::iter::repeat_n(String::new(), PLANE_COLUMNS.len())),
+                }
+            }
+        }
+        if self.vehicle {
+            match &s.vehicle {
+                Some(v) => {
+                    for x in v.eta.iter().chain(&v.nu).chain(&v.fins).chain(&[v.n_rpm]) {
+                        row.push(fmt_value(*x));
+                    }
+                }
+                None => row.extend(std::iter::repeat_n(String::new(), 17)),
+            }
+        }
+        writeln!(self.out, "{}", row.join(",")).map_err(Self::io)
+    }
+
+    fn finish(&mut self) -> Result<(), RecordError> {
+        self.out.flush().map_err(Self::io)
+    }
+}

@@ -1,0 +1,84 @@
+//! `fathom run` as a user runs it: the README's first command writes a recording, the
+//! corpus of bad scenes under tests/scenes/bad gives each its expected message, line and
+//! exit code 2, and `fathom scenes` lists the shipped scenes.
+
+use crate::{fathom, repo, run, scratch, stderr, stdout};
+
+#[test]
+fn readme_first_command_writes_a_recording() {
+    let dir = scratch("demo");
+    let out = run(fathom()
+        .args(["run", "scenes/demo.toml", "--duration", "10", "--quiet", "-o"])
+        .arg(dir.join("demo.rrd"))
+        .arg("--metrics")
+        .arg(dir.join("demo.json"))
+        .current_dir(repo()));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let rrd = std::fs::read(dir.join("demo.rrd")).expect("recording written");
+    assert!(rrd.len() > 1000 && rrd.starts_with(b"RRF"), "an .rrd file ({} bytes)", rrd.len());
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("demo.json")).expect("metrics")).expect("json");
+    assert_eq!(m["complete"], true);
+    assert!(m["runs"][0]["diving"]["iae"].is_number());
+    // No temporary file is left behind.
+    let leftovers: Vec<_> = std::fs::read_dir(&dir).expect("dir").filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().ends_with(".tmp")).collect();
+    assert!(leftovers.is_empty());
+}
+
+#[test]
+fn bad_scenes_give_their_expected_errors() {
+    let dir = repo().join("tests/scenes/bad");
+    let expected = std::fs::read_to_string(dir.join("expected.txt")).expect("expected.txt");
+    let mut n = 0;
+    for line in expected.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
+        let parts: Vec<&str> = line.split(" | ").collect();
+        let (file, line_no, words) = (parts[0], parts[1], parts[2]);
+        let path = dir.join(file);
+        let out = run(fathom().arg("run").arg(&path).arg("--quiet"));
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{file}: exit code; stderr:\n{err}");
+        assert!(err.contains(&format!("{}:{line_no}:", path.display())), "{file}: names file and line {line_no}:\n{err}");
+        for w in words.split("; ") {
+            assert!(err.contains(w), "{file}: should say `{w}`:\n{err}");
+        }
+        assert!(err.contains(" | ") && err.contains('^'), "{file}: shows the line:\n{err}");
+        n += 1;
+    }
+    assert!(n >= 9);
+}
+
+#[test]
+fn a_missing_scene_file_is_bad_input() {
+    let out = run(fathom().args(["run", "no/such/scene.toml"]));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("cannot read the scene file no/such/scene.toml"));
+}
+
+#[test]
+fn scenes_lists_the_shipped_scenes() {
+    let out = run(fathom().arg("scenes").current_dir(repo()));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("scenes/demo.toml") && text.contains("scenes/paper/diving_current_40.toml"), "{text}");
+    assert!(!text.contains("does not parse"), "{text}");
+}
+
+#[test]
+fn a_diverging_run_exits_1_and_keeps_a_partial_recording() {
+    let dir = scratch("diverge");
+    let scene = dir.join("unstable.toml");
+    std::fs::write(
+        &scene,
+        "name = \"unstable\"\n[vehicle]\nmodel = \"nps-auv2\"\n[plant]\nkind = \"linear\"\nplane = \"diving\"\nspeed = 1.2\n\
+         [simulation]\nduration = 400.0\n[reference.diving]\nkind = \"steps\"\ntimes = [0.0]\nvalues = [5.0]\n\
+         [[controller]]\nname = \"wrong-sign\"\ndiving = { kind = \"pid\", kp = 5.0, ki = 0.0, kd = 0.0, fin_max = 1e9 }\n",
+    )
+    .expect("write");
+    let good = dir.join("out.rrd");
+    std::fs::write(&good, b"previous good file").expect("write");
+    let out = run(fathom().arg("run").arg(&scene).arg("--quiet").arg("-o").arg(&good));
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stderr(&out).contains("diverged at t ="), "{}", stderr(&out));
+    assert_eq!(std::fs::read(&good).expect("still there"), b"previous good file", "a good file is never replaced by a failed run");
+    assert!(dir.join("out.partial.rrd").exists(), "what was simulated is kept");
+}
