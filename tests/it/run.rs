@@ -8,20 +8,36 @@ use crate::{fathom, repo, run, scratch, stderr, stdout};
 fn readme_first_command_writes_a_recording() {
     let dir = scratch("demo");
     let out = run(fathom()
-        .args(["run", "scenes/demo.toml", "--duration", "10", "--quiet", "-o"])
+        .args([
+            "run",
+            "scenes/demo.toml",
+            "--duration",
+            "10",
+            "--quiet",
+            "-o",
+        ])
         .arg(dir.join("demo.rrd"))
         .arg("--metrics")
         .arg(dir.join("demo.json"))
         .current_dir(repo()));
     assert!(out.status.success(), "{}", stderr(&out));
     let rrd = std::fs::read(dir.join("demo.rrd")).expect("recording written");
-    assert!(rrd.len() > 1000 && rrd.starts_with(b"RRF"), "an .rrd file ({} bytes)", rrd.len());
+    assert!(
+        rrd.len() > 1000 && rrd.starts_with(b"RRF"),
+        "an .rrd file ({} bytes)",
+        rrd.len()
+    );
     let m: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("demo.json")).expect("metrics")).expect("json");
+        serde_json::from_str(&std::fs::read_to_string(dir.join("demo.json")).expect("metrics"))
+            .expect("json");
     assert_eq!(m["complete"], true);
     assert!(m["runs"][0]["diving"]["iae"].is_number());
     // No temporary file is left behind.
-    let leftovers: Vec<_> = std::fs::read_dir(&dir).expect("dir").filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().ends_with(".tmp")).collect();
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .expect("dir")
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
     assert!(leftovers.is_empty());
 }
 
@@ -30,18 +46,31 @@ fn bad_scenes_give_their_expected_errors() {
     let dir = repo().join("tests/scenes/bad");
     let expected = std::fs::read_to_string(dir.join("expected.txt")).expect("expected.txt");
     let mut n = 0;
-    for line in expected.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
+    for line in expected
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+    {
         let parts: Vec<&str> = line.split(" | ").collect();
         let (file, line_no, words) = (parts[0], parts[1], parts[2]);
         let path = dir.join(file);
         let out = run(fathom().arg("run").arg(&path).arg("--quiet"));
         let err = stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{file}: exit code; stderr:\n{err}");
-        assert!(err.contains(&format!("{}:{line_no}:", path.display())), "{file}: names file and line {line_no}:\n{err}");
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{file}: exit code; stderr:\n{err}"
+        );
+        assert!(
+            err.contains(&format!("{}:{line_no}:", path.display())),
+            "{file}: names file and line {line_no}:\n{err}"
+        );
         for w in words.split("; ") {
             assert!(err.contains(w), "{file}: should say `{w}`:\n{err}");
         }
-        assert!(err.contains(" | ") && err.contains('^'), "{file}: shows the line:\n{err}");
+        assert!(
+            err.contains(" | ") && err.contains('^'),
+            "{file}: shows the line:\n{err}"
+        );
         n += 1;
     }
     assert!(n >= 9);
@@ -59,7 +88,10 @@ fn scenes_lists_the_shipped_scenes() {
     let out = run(fathom().arg("scenes").current_dir(repo()));
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);
-    assert!(text.contains("scenes/demo.toml") && text.contains("scenes/paper/diving_current_40.toml"), "{text}");
+    assert!(
+        text.contains("scenes/demo.toml") && text.contains("scenes/paper/diving_current_40.toml"),
+        "{text}"
+    );
     assert!(!text.contains("does not parse"), "{text}");
 }
 
@@ -76,9 +108,21 @@ fn a_diverging_run_exits_1_and_keeps_a_partial_recording() {
     .expect("write");
     let good = dir.join("out.rrd");
     std::fs::write(&good, b"previous good file").expect("write");
-    let out = run(fathom().arg("run").arg(&scene).arg("--quiet").arg("-o").arg(&good));
+    let out = run(fathom()
+        .arg("run")
+        .arg(&scene)
+        .arg("--quiet")
+        .arg("-o")
+        .arg(&good));
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     assert!(stderr(&out).contains("diverged at t ="), "{}", stderr(&out));
-    assert_eq!(std::fs::read(&good).expect("still there"), b"previous good file", "a good file is never replaced by a failed run");
-    assert!(dir.join("out.partial.rrd").exists(), "what was simulated is kept");
+    assert_eq!(
+        std::fs::read(&good).expect("still there"),
+        b"previous good file",
+        "a good file is never replaced by a failed run"
+    );
+    assert!(
+        dir.join("out.partial.rrd").exists(),
+        "what was simulated is kept"
+    );
 }

@@ -21,9 +21,16 @@ use std::path::Path;
 use fathom_sim::{PlaneSample, RecordError, Recorder, RunInfo, Sample};
 use rerun::RecordingStream;
 
+/// Scalars per entity path sent in one column batch.
+const BATCH: usize = 4096;
+
 /// Records a run into a Rerun stream (a file, or memory for tests).
 pub struct RerunRecorder {
     rec: RecordingStream,
+    /// Scalars buffered per entity path `(sim_time, step, value)`, sent as columns: one
+    /// `send_columns` per path and batch instead of one `log` per value.
+    series: BTreeMap<String, (Vec<f64>, Vec<i64>, Vec<f64>)>,
+    now: (f64, i64),
     trajectories: BTreeMap<String, Vec<[f32; 3]>>,
     linear: bool,
     last_traj_t: BTreeMap<String, f64>,
@@ -65,22 +72,47 @@ impl RerunRecorder {
     fn with_stream(rec: RecordingStream) -> Self {
         Self {
             rec,
+            series: BTreeMap::new(),
+            now: (0.0, 0),
             trajectories: BTreeMap::new(),
             linear: true,
             last_traj_t: BTreeMap::new(),
         }
     }
 
-    fn scalar(&self, path: &str, v: f64) -> Result<(), RecordError> {
+    fn scalar(&mut self, path: &str, v: f64) -> Result<(), RecordError> {
         if v.is_finite() {
+            let (t, step) = self.now;
+            let buf = self.series.entry(path.to_owned()).or_default();
+            buf.0.push(t);
+            buf.1.push(step);
+            buf.2.push(v);
+            if buf.2.len() >= BATCH {
+                self.flush_series(Some(path))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Send the buffered scalars of `only` (or of every path) as columns.
+    fn flush_series(&mut self, only: Option<&str>) -> Result<(), RecordError> {
+        for (path, (t, step, v)) in self.series.iter_mut() {
+            if v.is_empty() || only.is_some_and(|o| o != path) {
+                continue;
+            }
+            let times = rerun::TimeColumn::new_duration_secs("sim_time", t.drain(..));
+            let steps = rerun::TimeColumn::new_sequence("step", step.drain(..));
+            let columns = rerun::Scalars::new(v.drain(..))
+                .columns_of_unit_batches()
+                .map_err(backend)?;
             self.rec
-                .log(path, &rerun::Scalars::new([v]))
+                .send_columns(path.as_str(), [times, steps], columns)
                 .map_err(backend)?;
         }
         Ok(())
     }
 
-    fn plane(&self, plane: &str, run: &str, p: &PlaneSample) -> Result<(), RecordError> {
+    fn plane(&mut self, plane: &str, run: &str, p: &PlaneSample) -> Result<(), RecordError> {
         let (states, fin) = names(plane);
         for (name, v) in states.iter().zip(p.x) {
             self.scalar(&format!("plots/{plane}/{name}/{run}"), v)?;
@@ -221,6 +253,7 @@ impl Recorder for RerunRecorder {
     }
 
     fn record(&mut self, run: &str, s: &Sample) -> Result<(), RecordError> {
+        self.now = (s.t, s.step as i64);
         self.rec.set_duration_secs("sim_time", s.t);
         self.rec.set_time_sequence("step", s.step as i64);
         if let Some(p) = &s.steering {
@@ -273,6 +306,7 @@ impl Recorder for RerunRecorder {
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {
+        self.flush_series(None)?;
         for (run, points) in &self.trajectories {
             self.rec
                 .log_static(

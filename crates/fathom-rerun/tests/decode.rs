@@ -43,14 +43,17 @@ log_rate = 10.0
 
 #[test]
 fn recording_decodes_with_the_expected_entities_and_rows() {
-    let scene = SceneSource::new("decode.toml", SCENE).parse().expect("scene");
+    let scene = SceneSource::new("decode.toml", SCENE)
+        .parse()
+        .expect("scene");
     let sc = Scenario::build(&scene).expect("scenario");
     let path = std::env::temp_dir().join(format!("fathom-decode-{}.rrd", std::process::id()));
     let mut mem = MemoryRecorder::default();
     {
         let mut rr = RerunRecorder::to_file(&path).expect("file sink");
         let mut recs: Vec<&mut dyn Recorder> = vec![&mut rr, &mut mem];
-        let outcome = fathom_sim::run(&sc, &mut recs, &AtomicBool::new(false), &mut |_, _| {}).expect("run");
+        let outcome =
+            fathom_sim::run(&sc, &mut recs, &AtomicBool::new(false), &mut |_, _| {}).expect("run");
         assert!(outcome.failures.is_empty());
     }
     let samples_per_run = mem.samples.iter().filter(|(r, _)| r == "pid").count() as u64;
@@ -73,11 +76,18 @@ fn recording_decodes_with_the_expected_entities_and_rows() {
             format!("/world/{run}/vehicle"),
             format!("/world/{run}/trajectory"),
         ] {
-            assert!(rows.contains_key(&p), "missing {p}; have {:?}", rows.keys().collect::<Vec<_>>());
+            assert!(
+                rows.contains_key(&p),
+                "missing {p}; have {:?}",
+                rows.keys().collect::<Vec<_>>()
+            );
         }
         // One row per sample, plus the static styling row.
         assert_eq!(rows[&format!("/plots/diving/z/{run}")], samples_per_run + 1);
     }
-    assert!(rows.contains_key("/plots/diving/sigma/ude-smc") && rows.contains_key("/plots/diving/uncertainty/ude-smc_e_hat"));
+    assert!(
+        rows.contains_key("/plots/diving/sigma/ude-smc")
+            && rows.contains_key("/plots/diving/uncertainty/ude-smc_e_hat")
+    );
     assert!(rows.contains_key("/world"), "view coordinates");
 }

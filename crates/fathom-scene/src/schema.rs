@@ -233,16 +233,10 @@ impl Reference {
         match self.kind {
             ReferenceKind::Constant => deg(self.value, self.value_deg),
             ReferenceKind::Steps => {
-                let values: Vec<f64> = if self.values.is_empty() {
-                    self.values_deg.iter().map(|v| v.to_radians()).collect()
-                } else {
-                    self.values.clone()
-                };
-                let i = self.times.partition_point(|&ti| ti <= t);
-                if i == 0 {
-                    values.first().copied().unwrap_or(0.0)
-                } else {
-                    values[i - 1]
+                let i = self.times.partition_point(|&ti| ti <= t).max(1) - 1;
+                match self.values.get(i) {
+                    Some(v) => *v,
+                    None => self.values_deg.get(i).map_or(0.0, |v| v.to_radians()),
                 }
             }
             ReferenceKind::Sine => {

@@ -22,7 +22,7 @@ pub struct PlaneMetrics {
     pub overshoot_pct: Vec<f64>,
     /// Time from each step to the last entry into the 2 % band (s); NaN if never settled.
     pub settling_time: Vec<f64>,
-    /// Mean `|y - y_ref|` over the last 10 % of each segment.
+    /// Mean `|y - y_ref|` over the last 10 % of each segment (`|y - y_d|` for a sine).
     pub steady_state_error: Vec<f64>,
     /// Integral of `u^2` (rad^2 s).
     pub control_energy: f64,
@@ -142,7 +142,16 @@ impl PlaneAccumulator {
                 seg.last_outside = t;
             }
         }
-        seg.samples.push((t, err.abs()));
+        // Steady-state error: against the raw target for steps, the prefiltered reference
+        // for a continuous one (a sine's raw reference leads by the prefilter's phase lag).
+        seg.samples.push((
+            t,
+            if self.stepwise {
+                err.abs()
+            } else {
+                track.abs()
+            },
+        ));
         self.iae += track.abs() * self.period;
         self.energy += u * u * self.period;
         if let Some(prev) = self.last_u {

@@ -20,11 +20,15 @@ pub fn repo() -> PathBuf {
 pub fn scene_file(rel: &str) -> Scene {
     let path = repo().join(rel);
     let text = std::fs::read_to_string(&path).expect("scene file");
-    SceneSource::new(&path, text).parse().unwrap_or_else(|e| panic!("{e}"))
+    SceneSource::new(&path, text)
+        .parse()
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 pub fn scene_text(text: &str) -> Scene {
-    SceneSource::new(Path::new("test.toml"), text).parse().unwrap_or_else(|e| panic!("{e}"))
+    SceneSource::new(Path::new("test.toml"), text)
+        .parse()
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 pub fn run(scene: &Scene) -> (RunOutcome, MemoryRecorder) {

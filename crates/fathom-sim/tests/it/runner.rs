@@ -6,17 +6,36 @@ use crate::{repo, run, scene_file, scene_text};
 fn open_loop_scene_reproduces_the_mss_trajectory() {
     let (outcome, mem) = run(&scene_file("scenes/missions/npsauv_openloop.toml"));
     assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
-    let text = std::fs::read_to_string(repo().join("tests/reference/npsauv_openloop.csv")).expect("reference");
-    let rows: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().expect("f64")).collect()).collect();
-    assert_eq!(mem.samples.len(), rows.len(), "one sample per reference row (0.5 s)");
+    let text = std::fs::read_to_string(repo().join("tests/reference/npsauv_openloop.csv"))
+        .expect("reference");
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().expect("f64")).collect())
+        .collect();
+    assert_eq!(
+        mem.samples.len(),
+        rows.len(),
+        "one sample per reference row (0.5 s)"
+    );
     let mut worst = 0.0f64;
     for ((_, s), row) in mem.samples.iter().zip(&rows) {
         let v = s.vehicle.expect("pose");
         assert!((s.t - row[0]).abs() < 1e-9);
-        let got: Vec<f64> = v.nu.iter().chain(&v.eta).chain(&v.fins).chain(&[v.n_rpm]).copied().collect();
+        let got: Vec<f64> =
+            v.nu.iter()
+                .chain(&v.eta)
+                .chain(&v.fins)
+                .chain(&[v.n_rpm])
+                .copied()
+                .collect();
         for (k, (g, w)) in got.iter().zip(&row[1..]).enumerate() {
             worst = worst.max((g - w).abs());
-            assert!((g - w).abs() < 1e-8, "t = {}: state {k}: {g} vs MSS {w}", s.t);
+            assert!(
+                (g - w).abs() < 1e-8,
+                "t = {}: state {k}: {g} vs MSS {w}",
+                s.t
+            );
         }
     }
     eprintln!("open-loop scene: largest difference {worst:e}");
@@ -33,7 +52,12 @@ fn runs_are_bit_identical() {
         let bits = |s: &fathom_sim::Sample| {
             let mut v = vec![s.t.to_bits()];
             for p in [s.steering, s.diving].into_iter().flatten() {
-                v.extend(p.x.iter().chain(&p.x_d).chain(&[p.u, p.sigma, p.e, p.e_hat]).map(|f| f.to_bits()));
+                v.extend(
+                    p.x.iter()
+                        .chain(&p.x_d)
+                        .chain(&[p.u, p.sigma, p.e, p.e_hat])
+                        .map(|f| f.to_bits()),
+                );
             }
             if let Some(veh) = s.vehicle {
                 v.extend(veh.eta.iter().chain(&veh.nu).map(|f| f.to_bits()));
@@ -57,7 +81,11 @@ fn every_shipped_scene_parses_and_runs() {
     }
     assert!(files.len() >= 10, "{} scenes", files.len());
     for f in files {
-        let rel = f.strip_prefix(repo()).expect("inside repo").to_string_lossy().into_owned();
+        let rel = f
+            .strip_prefix(repo())
+            .expect("inside repo")
+            .to_string_lossy()
+            .into_owned();
         let mut scene = scene_file(&rel);
         scene.simulation.duration = scene.simulation.duration.min(20.0);
         let (outcome, mem) = run(&scene);
@@ -90,20 +118,32 @@ fn a_diverging_run_stops_with_its_time_and_state_and_keeps_its_samples() {
     let (outcome, mem) = run(&scene_text(UNSTABLE));
     let f = outcome.failures.first().expect("it diverges");
     match f {
-        SimError::Diverged { t_secs, reason, state, .. } => {
+        SimError::Diverged {
+            t_secs,
+            reason,
+            state,
+            ..
+        } => {
             assert!(*t_secs > 0.0 && *t_secs < 400.0, "t = {t_secs}");
-            assert!(reason.contains("1e6") && state.contains("x = ["), "{reason} / {state}");
+            assert!(
+                reason.contains("1e6") && state.contains("x = ["),
+                "{reason} / {state}"
+            );
         }
         other => panic!("expected Diverged, got {other}"),
     }
-    assert!(mem.samples.len() > 10, "samples up to the divergence are kept");
+    assert!(
+        mem.samples.len() > 10,
+        "samples up to the divergence are kept"
+    );
     assert!(outcome.metrics[0].simulated_secs < 400.0);
 }
 
 #[test]
 fn a_speed_the_vehicle_cannot_trim_at_names_the_key() {
     let text = UNSTABLE.replace("speed = 1.2", "speed = 2.5");
-    let err = fathom_sim::Scenario::build(&scene_text(&text)).expect_err("2.5 m/s is beyond the propeller");
+    let err = fathom_sim::Scenario::build(&scene_text(&text))
+        .expect_err("2.5 m/s is beyond the propeller");
     match err {
         SimError::Scene { key, message } => {
             assert_eq!(key, "plant.speed");
