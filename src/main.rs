@@ -4,6 +4,7 @@
 
 mod eval;
 mod failure;
+mod figures;
 mod linearize;
 mod output;
 mod run;

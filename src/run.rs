@@ -21,7 +21,8 @@ use crate::output::{temp_path, write_atomic};
     keeps what it simulated in FILE.partial.rrd (and .partial.csv) and exits 1.\n\n\
     Examples:\n  fathom run scenes/demo.toml\n  \
     fathom run scenes/paper/diving_current_40.toml -o diving.rrd --metrics diving.json\n  \
-    fathom run scenes/demo.toml --duration 30 --csv demo.csv --quiet")]
+    fathom run scenes/demo.toml --duration 30 --csv demo.csv --quiet\n  \
+    fathom run scenes/paper/diving_current_40.toml --plots docs/img")]
 pub struct RunArgs {
     /// The scene file (TOML); `fathom scenes` lists the shipped ones.
     scene: PathBuf,
@@ -40,6 +41,9 @@ pub struct RunArgs {
     /// No progress bar and no summary.
     #[arg(long)]
     quiet: bool,
+    /// Write SVG figures (output and reference, fin, sigma, e and e_hat per plane) here.
+    #[arg(long)]
+    plots: Option<PathBuf>,
 }
 
 /// Read and validate a scene; errors point at file, line and key (exit code 2).
@@ -166,8 +170,15 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
         b
     };
     let started = Instant::now();
+    let mut mem = args
+        .plots
+        .as_ref()
+        .map(|_| fathom_sim::MemoryRecorder::default());
     let outcome = {
         let mut recs: Vec<&mut dyn Recorder> = Vec::new();
+        if let Some(m) = mem.as_mut() {
+            recs.push(m);
+        }
         if let Some(r) = rerun_rec.as_mut() {
             recs.push(r);
         }
@@ -231,6 +242,9 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
         )
         .map_err(Failure::run)?;
         written.push(dest.display().to_string());
+    }
+    if let (Some(dir), Some(mem)) = (&args.plots, &mem) {
+        written.extend(crate::figures::write(dir, &scene.name, mem).map_err(Failure::run)?);
     }
     if !args.quiet {
         let simulated = scene.simulation.duration;

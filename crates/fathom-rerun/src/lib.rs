@@ -21,6 +21,9 @@ use std::path::Path;
 use fathom_sim::{PlaneSample, RecordError, Recorder, RunInfo, Sample};
 use rerun::RecordingStream;
 
+/// Buffered `(sim_time, step, value)` columns of one scalar series.
+type SeriesBuffer = (Vec<f64>, Vec<i64>, Vec<f64>);
+
 /// Scalars per entity path sent in one column batch.
 const BATCH: usize = 4096;
 
@@ -29,7 +32,7 @@ pub struct RerunRecorder {
     rec: RecordingStream,
     /// Scalars buffered per entity path `(sim_time, step, value)`, sent as columns: one
     /// `send_columns` per path and batch instead of one `log` per value.
-    series: BTreeMap<String, (Vec<f64>, Vec<i64>, Vec<f64>)>,
+    series: BTreeMap<String, SeriesBuffer>,
     now: (f64, i64),
     trajectories: BTreeMap<String, Vec<[f32; 3]>>,
     linear: bool,

@@ -1,0 +1,141 @@
+//! `fathom run --plots DIR`: SVG figures in the style of the seed paper's (output and
+//! reference, fin, sliding surface, e and e_hat), one file per plane, all controllers of the
+//! scene overlaid.
+
+use std::path::Path;
+
+use fathom_sim::{MemoryRecorder, PlaneSample};
+use plotters::prelude::*;
+
+use crate::output::write_atomic;
+
+type Pick = fn(&PlaneSample) -> f64;
+
+/// Write `<dir>/<scene>_<plane>.svg` for each plane that was logged.
+pub fn write(dir: &Path, scene: &str, mem: &MemoryRecorder) -> anyhow::Result<Vec<String>> {
+    let mut written = Vec::new();
+    let runs: Vec<String> = mem
+        .info
+        .as_ref()
+        .map(|i| i.runs.clone())
+        .unwrap_or_default();
+    for plane in ["steering", "diving"] {
+        let get = |s: &fathom_sim::Sample| {
+            if plane == "steering" {
+                s.steering
+            } else {
+                s.diving
+            }
+        };
+        if !mem.samples.iter().any(|(_, s)| get(s).is_some()) {
+            continue;
+        }
+        let (out_label, scale, fin) = if plane == "steering" {
+            ("psi (deg)", 180.0 / std::f64::consts::PI, "delta_r (rad)")
+        } else {
+            ("z (m)", 1.0, "delta_s (rad)")
+        };
+        let panels: [(&str, Pick, f64); 4] = [
+            (out_label, |p| p.x[2], scale),
+            (fin, |p| p.u, 1.0),
+            ("sigma", |p| p.sigma, 1.0),
+            ("e (solid), e_hat (dashed) (rad)", |p| p.e, 1.0),
+        ];
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (900, 1000)).into_drawing_area();
+            root.fill(&WHITE)?;
+            let root = root.titled(&format!("{scene}: {plane}"), ("sans-serif", 20))?;
+            let areas = root.split_evenly((4, 1));
+            let colours = [
+                RGBColor(230, 120, 30),
+                RGBColor(40, 120, 220),
+                RGBColor(60, 170, 80),
+                RGBColor(200, 60, 160),
+            ];
+            for (area, (label, pick, sc)) in areas.iter().zip(panels) {
+                let series: Vec<(String, Vec<(f64, f64)>, Vec<(f64, f64)>)> = runs
+                    .iter()
+                    .map(|run| {
+                        let pts: Vec<(f64, PlaneSample)> = mem
+                            .samples
+                            .iter()
+                            .filter(|(r, _)| r == run)
+                            .filter_map(|(_, s)| get(s).map(|p| (s.t, p)))
+                            .collect();
+                        let every = (pts.len() / 2000).max(1);
+                        let main = pts
+                            .iter()
+                            .step_by(every)
+                            .map(|(t, p)| (*t, pick(p) * sc))
+                            .filter(|(_, v)| v.is_finite())
+                            .collect();
+                        let second = pts
+                            .iter()
+                            .step_by(every)
+                            .map(|(t, p)| {
+                                (
+                                    *t,
+                                    if label.starts_with("e ") {
+                                        p.e_hat
+                                    } else if label == out_label {
+                                        p.x_d[2] * sc
+                                    } else {
+                                        f64::NAN
+                                    },
+                                )
+                            })
+                            .filter(|(_, v)| v.is_finite())
+                            .collect();
+                        (run.clone(), main, second)
+                    })
+                    .collect();
+                let all = series.iter().flat_map(|(_, a, b)| a.iter().chain(b.iter()));
+                let (t_end, lo, hi) = all.fold(
+                    (1.0f64, f64::INFINITY, f64::NEG_INFINITY),
+                    |(t, lo, hi), (x, y)| (t.max(*x), lo.min(*y), hi.max(*y)),
+                );
+                if !lo.is_finite() {
+                    continue;
+                }
+                let pad = ((hi - lo) * 0.05).max(1e-9);
+                let mut chart = ChartBuilder::on(area)
+                    .margin(8)
+                    .x_label_area_size(28)
+                    .y_label_area_size(70)
+                    .build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad))?;
+                chart
+                    .configure_mesh()
+                    .x_desc("t (s)")
+                    .y_desc(label)
+                    .draw()?;
+                for (i, (run, main, second)) in series.iter().enumerate() {
+                    let c = colours[i % colours.len()];
+                    chart
+                        .draw_series(LineSeries::new(main.iter().copied(), c.stroke_width(2)))?
+                        .label(run.as_str())
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+                    if !second.is_empty() {
+                        chart.draw_series(DashedLineSeries::new(
+                            second.iter().copied(),
+                            6,
+                            4,
+                            c.mix(0.6).stroke_width(1),
+                        ))?;
+                    }
+                }
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::UpperRight)
+                    .border_style(BLACK)
+                    .background_style(WHITE.mix(0.8))
+                    .draw()?;
+            }
+            root.present()?;
+        }
+        let path = dir.join(format!("{scene}_{plane}.svg"));
+        write_atomic(&path, svg.as_bytes())?;
+        written.push(path.display().to_string());
+    }
+    Ok(written)
+}
