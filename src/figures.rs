@@ -10,6 +10,8 @@ use plotters::prelude::*;
 use crate::output::write_atomic;
 
 type Pick = fn(&PlaneSample) -> f64;
+/// `(t, value)` points of one line.
+type Curve = Vec<(f64, f64)>;
 
 /// Write `<dir>/<scene>_<plane>.svg` for each plane that was logged.
 pub fn write(dir: &Path, scene: &str, mem: &MemoryRecorder) -> anyhow::Result<Vec<String>> {
@@ -54,7 +56,7 @@ pub fn write(dir: &Path, scene: &str, mem: &MemoryRecorder) -> anyhow::Result<Ve
                 RGBColor(200, 60, 160),
             ];
             for (area, (label, pick, sc)) in areas.iter().zip(panels) {
-                let series: Vec<(String, Vec<(f64, f64)>, Vec<(f64, f64)>)> = runs
+                let series: Vec<(String, Curve, Curve)> = runs
                     .iter()
                     .map(|run| {
                         let pts: Vec<(f64, PlaneSample)> = mem
