@@ -56,6 +56,10 @@ pub struct ValidateArgs {
     /// Write a Markdown summary (fit per amplitude) to this file.
     #[arg(long)]
     markdown: Option<PathBuf>,
+    /// Write a Rerun recording of the overlays (entity
+    /// `validate/<plane>/<input>/u<speed>/a<amplitude>deg/<model>`, psi in deg, z in m).
+    #[arg(long)]
+    recording: Option<PathBuf>,
 }
 
 const H: f64 = 0.02;
@@ -384,6 +388,35 @@ pub fn run(args: &ValidateArgs) -> Result<(), Failure> {
     if let Some(path) = &args.json {
         let text = serde_json::to_string_pretty(&to_json(args, &cases)).map_err(Failure::run)?;
         write_atomic(path, text.as_bytes()).map_err(Failure::run)?;
+    }
+    if let Some(path) = &args.recording {
+        let mut series: Vec<fathom_rerun::Series> = Vec::new();
+        for c in &cases {
+            let (_, scale) = unit(c.plane);
+            let base = format!(
+                "validate/{}/{}/u{}/a{}deg",
+                c.plane.name(),
+                c.manoeuvre.name(),
+                c.speed,
+                c.amplitude_deg
+            );
+            let r = &c.response;
+            let scaled = |y: &[f64]| y.iter().map(|v| v * scale).collect::<Vec<f64>>();
+            series.push((
+                format!("{base}/nonlinear"),
+                r.t.clone(),
+                scaled(&r.nonlinear),
+            ));
+            for (i, (model, _)) in c.fits.iter().enumerate() {
+                series.push((format!("{base}/{model}"), r.t.clone(), scaled(&r.linear[i])));
+            }
+        }
+        let tmp = crate::output::temp_path(path);
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(Failure::run)?;
+        }
+        fathom_rerun::write_series(&tmp, &series).map_err(Failure::run)?;
+        std::fs::rename(&tmp, path).map_err(Failure::run)?;
     }
     if let Some(path) = &args.markdown {
         write_atomic(path, markdown(args, &cases).as_bytes()).map_err(Failure::run)?;

@@ -162,6 +162,36 @@ fn validate_reports_fits_and_writes_json_and_plots() {
 }
 
 #[test]
+fn validate_writes_a_rerun_recording_of_the_overlays() {
+    let dir = scratch("validate-rrd");
+    let rrd = dir.join("validate.rrd");
+    let out = run(fathom()
+        .args([
+            "validate",
+            "--vehicle",
+            "remus100",
+            "--speed",
+            "1.5",
+            "--amplitudes-deg",
+            "5",
+        ])
+        .arg("--recording")
+        .arg(&rrd));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let bytes = std::fs::read(&rrd).expect("recording");
+    assert!(
+        bytes.starts_with(b"RRF") && bytes.len() > 1000,
+        "{} bytes",
+        bytes.len()
+    );
+    let path = "validate/diving/step/u1.5/a5deg/nonlinear";
+    assert!(
+        bytes.windows(path.len()).any(|w| w == path.as_bytes()),
+        "entity path in the file"
+    );
+}
+
+#[test]
 fn validate_checks_every_speed_before_running() {
     let out = run(fathom().args(["validate", "--vehicle", "nps-auv2", "--speed", "1.2,2.0"]));
     assert_eq!(out.status.code(), Some(2));

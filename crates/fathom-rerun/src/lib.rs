@@ -321,3 +321,24 @@ impl Recorder for RerunRecorder {
         self.rec.flush_blocking().map_err(backend)
     }
 }
+
+/// One time series for [`write_series`]: entity path, times (s) and values.
+pub type Series = (String, Vec<f64>, Vec<f64>);
+
+/// Write time series into a recording file as columns on the `sim_time` timeline (used by
+/// `fathom validate` for the linear-versus-nonlinear overlays). Entity paths are given
+/// whole, for example `validate/diving/step/u1.2/a10deg/nonlinear`.
+pub fn write_series(path: &Path, series: &[Series]) -> Result<(), RecordError> {
+    let rec = rerun::RecordingStreamBuilder::new("fathom-validate")
+        .save(path)
+        .map_err(backend)?;
+    for (entity, t, v) in series {
+        let times = rerun::TimeColumn::new_duration_secs("sim_time", t.iter().copied());
+        let columns = rerun::Scalars::new(v.iter().copied())
+            .columns_of_unit_batches()
+            .map_err(backend)?;
+        rec.send_columns(entity.as_str(), [times], columns)
+            .map_err(backend)?;
+    }
+    rec.flush_blocking().map_err(backend)
+}
