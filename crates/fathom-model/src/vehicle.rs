@@ -66,3 +66,19 @@ pub(crate) fn check_finite<S: StateVector>(
     }
     Ok(xdot)
 }
+
+/// Refuse any parameter that is not finite and positive, naming the first.
+pub(crate) fn require_positive(
+    vehicle: &'static str,
+    values: &[(&'static str, f64)],
+) -> Result<(), ModelError> {
+    match values.iter().find(|(_, v)| !(*v > 0.0 && v.is_finite())) {
+        Some(&(name, value)) => Err(ModelError::InvalidParameter {
+            vehicle,
+            name,
+            value,
+            expected: "a finite value > 0",
+        }),
+        None => Ok(()),
+    }
+}

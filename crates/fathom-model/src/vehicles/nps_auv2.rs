@@ -13,7 +13,7 @@ use crate::current::CurrentFrame;
 use crate::kinematics::{EulerTrig, eta_dot_trig};
 use crate::restoring::g_eta_trig;
 use crate::rigid_body::m_rb;
-use crate::vehicle::check_finite;
+use crate::vehicle::{check_finite, require_positive};
 use crate::vehicles::matlab_sign;
 use crate::{Current, Eta, ModelError, Nu, Vehicle};
 
@@ -555,16 +555,7 @@ impl NpsAuv2 {
             ("n_max_rpm", params.n_max_rpm),
             ("prop_advance", params.prop_advance),
         ];
-        for (name, value) in positive {
-            if !(value > 0.0 && value.is_finite()) {
-                return Err(ModelError::InvalidParameter {
-                    vehicle: Self::NAME,
-                    name,
-                    value,
-                    expected: "a finite value > 0",
-                });
-            }
-        }
+        require_positive(Self::NAME, &positive)?;
         if params.crossflow_intervals == 0 {
             return Err(ModelError::InvalidParameter {
                 vehicle: Self::NAME,

@@ -17,7 +17,7 @@ use crate::kinematics::{EulerTrig, eta_dot_trig};
 use crate::lift_drag::force_lift_drag;
 use crate::restoring::{g_eta_trig, gravity_wgs84};
 use crate::rigid_body::{c_rb_from_cg, m_rb_from_cg};
-use crate::vehicle::check_finite;
+use crate::vehicle::{check_finite, require_positive};
 use crate::{Current, Eta, ModelError, Nu, Vehicle};
 
 /// The 12-component state `[u v w p q r x y z phi theta psi]` (m/s, rad/s, m, rad).
@@ -255,16 +255,7 @@ impl Remus100 {
             ("delta_max", params.delta_max),
             ("n_max_rpm", params.n_max_rpm),
         ];
-        for (name, value) in positive {
-            if !(value > 0.0 && value.is_finite()) {
-                return Err(ModelError::InvalidParameter {
-                    vehicle: Self::NAME,
-                    name,
-                    value,
-                    expected: "a finite value > 0",
-                });
-            }
-        }
+        require_positive(Self::NAME, &positive)?;
         if params.length <= params.diameter {
             return Err(ModelError::InvalidParameter {
                 vehicle: Self::NAME,
