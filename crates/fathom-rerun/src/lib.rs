@@ -175,9 +175,12 @@ pub fn hull_mesh(length: f64, diameter: f64) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
 impl Recorder for RerunRecorder {
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
         self.linear = info.linear;
-        self.rec
-            .log_static("world", &rerun::ViewCoordinates::FRD())
-            .map_err(backend)?;
+        // A linear plane model has no pose: no 3D view for it.
+        if !info.linear {
+            self.rec
+                .log_static("world", &rerun::ViewCoordinates::FRD())
+                .map_err(backend)?;
+        }
         let palette: [[u8; 3]; 6] = [
             [230, 120, 30],
             [40, 120, 220],
