@@ -613,8 +613,7 @@ fn run_set<V: Trimmable>(
                 let e_hat = l.ctrl.signals().e_hat.unwrap_or(f64::NAN);
                 let (x_d, _) = l.prefilter.reference();
                 l.acc.add(t, x[2], y_ref, x_d[2], l.u, l.e, e_hat);
-                let r_raw = l.reference.as_ref().map_or(x[2], |r| r.at(t));
-                l.prefilter.step(r_raw, period);
+                l.prefilter.step(y_ref, period);
             }
         }
         if k.is_multiple_of(every_log) || k == n_steps {

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 
 use fathom_control::Plant;
-use fathom_model::linearize::{LinearModel, Trimmable, linearize, trim};
+use fathom_model::linearize::{LinearModel, TrimOf, Trimmable, linearize, trim};
 use fathom_model::{
     NpsAuv2, NpsAuv2Corrections, NpsAuv2Params, Remus100, Remus100Corrections, Remus100Params,
 };
@@ -212,11 +212,11 @@ pub fn perturb_plant(
 fn models<V: Trimmable>(
     v: &V,
     speed: f64,
-    paper: Option<(LinearModel, LinearModel)>,
+    paper: impl FnOnce(&TrimOf<V>) -> Option<(LinearModel, LinearModel)>,
     kind: LinearModelKind,
 ) -> Result<(f64, Plant, Plant), SimError> {
     let t = trim(v, speed, 10.0).map_err(|e| scene_err("plant.speed", e.to_string()))?;
-    let (s, d) = match (kind, paper) {
+    let (s, d) = match (kind, paper(&t)) {
         (LinearModelKind::Paper, Some((s, d))) => (s, d),
         (LinearModelKind::Paper, None) => {
             return Err(scene_err(
@@ -246,13 +246,12 @@ impl Scenario {
                     with_params(&NpsAuv2Params::default(), &scene.vehicle.params, "nps-auv2")?;
                 let nominal = NpsAuv2::new(params.clone(), NpsAuv2Corrections::default())
                     .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
-                let trim_n = trim(&nominal, speed, 10.0)
-                    .map_err(|e| scene_err("plant.speed", e.to_string()))?
-                    .n_rpm;
-                let paper = Some((
-                    nominal.paper_steering(speed, trim_n),
-                    nominal.paper_diving(speed, trim_n),
-                ));
+                let paper = |t: &TrimOf<NpsAuv2>| {
+                    Some((
+                        nominal.paper_steering(speed, t.n_rpm),
+                        nominal.paper_diving(speed, t.n_rpm),
+                    ))
+                };
                 let (n, s, d) = models(&nominal, speed, paper, kind)?;
                 let simulated = match (nonlinear, uncertainty) {
                     (true, Some(u)) => {
@@ -273,7 +272,7 @@ impl Scenario {
                 )?;
                 let nominal = Remus100::new(params.clone(), Remus100Corrections::default())
                     .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
-                let (n, s, d) = models(&nominal, speed, None, kind)?;
+                let (n, s, d) = models(&nominal, speed, |_| None, kind)?;
                 let simulated = match (nonlinear, uncertainty) {
                     (true, Some(u)) => {
                         let (pp, f) = perturb(&params, &u)?;
