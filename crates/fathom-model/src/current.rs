@@ -89,3 +89,51 @@ impl Current {
         }
     }
 }
+
+/// A first-order Gauss-Markov process for a slowly varying current speed,
+/// `x_dot = -x / T + w` with `w` white noise, about a mean speed.
+///
+/// Stepped with the exact discretisation over `h`: `x[k+1] = a x[k] + sigma sqrt(1 - a^2) n[k]`,
+/// `a = exp(-h / T)`, `n[k]` standard normal, so that the stationary standard deviation is
+/// `sigma` at any step size.
+///
+/// # Source
+/// \[Fossen2021\] Sec. 10.3 (the current speed as a first-order Gauss-Markov process,
+/// `V_c_dot + mu V_c = w`, `mu = 1 / T`); the exact discretisation as in MSS
+/// `INS/functions/insSignal.m` (MIT).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GaussMarkov {
+    /// Correlation time T (s).
+    pub time_constant: f64,
+    /// Stationary standard deviation sigma (of the speed, m/s).
+    pub sigma: f64,
+}
+
+impl GaussMarkov {
+    /// The deviation after a step of `h` from `x`, with the standard normal draw `n`.
+    pub fn step(&self, x: f64, h: f64, n: f64) -> f64 {
+        let a = (-h / self.time_constant).exp();
+        a * x + self.sigma * (1.0 - a * a).sqrt() * n
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gauss_markov_without_noise_decays_as_exp_minus_t_over_t_at_any_step() {
+        let gm = GaussMarkov {
+            time_constant: 20.0,
+            sigma: 0.1,
+        };
+        // Without noise the deviation decays as exp(-t / T), at any step size.
+        for (h, n) in [(0.1, 100), (0.5, 20), (10.0, 1)] {
+            let mut x = 1.0;
+            for _ in 0..n {
+                x = gm.step(x, h, 0.0);
+            }
+            assert!((x - (-10.0f64 / 20.0).exp()).abs() < 1e-12, "h = {h}");
+        }
+    }
+}

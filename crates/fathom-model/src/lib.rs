@@ -46,7 +46,7 @@ pub mod state;
 pub mod vehicle;
 pub mod vehicles;
 
-pub use current::Current;
+pub use current::{Current, GaussMarkov};
 pub use error::ModelError;
 pub use integrators::{Dopri5, Integrator, Rk4, StepStats};
 pub use state::{Eta, Nu, StateVector};

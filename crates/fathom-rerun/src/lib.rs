@@ -1,42 +1,118 @@
 //! The Rerun recorder: a fathom run as a `.rrd` recording, viewable offline with the
 //! matching viewer (`pip install rerun-sdk==0.36.3`, then `rerun out.rrd`).
 //!
-//! Entity tree (all on the `sim_time` timeline, in seconds, and `step`):
+//! Entity tree (all on the `sim_time` timeline, in seconds):
 //! - `world` (static `ViewCoordinates::FRD`: NED is x forward/north, y right/east, z down)
 //! - `world/<controller>/vehicle`: `Transform3D` of the body (NED position, attitude) and,
 //!   static, the hull mesh (a body of revolution of the vehicle's length and diameter)
 //! - `world/<controller>/trajectory`: the path travelled (a line strip, logged at the end)
 //! - `plots/<plane>/<quantity>/<controller>` for plane `steering` (v, r, psi, delta_r,
-//!   sigma) and `diving` (q, theta, z, delta_s, sigma); the output's prefiltered reference
-//!   beside it as `plots/<plane>/<psi|z>/<controller>_desired`, the raw reference as
-//!   `plots/<plane>/<psi|z>/reference`, and `plots/<plane>/uncertainty/<controller>_e` and
-//!   `_e_hat`, so each view compares the controllers. Angles in rad, depth in m.
+//!   sigma) and `diving` (q, theta, z, delta_s, sigma); the output entity holds two values
+//!   per row, the output and its prefiltered reference (`[psi, psi_d]`, `[z, z_d]`), the raw
+//!   reference is `plots/<plane>/<psi|z>/reference`, and
+//!   `plots/<plane>/uncertainty/<controller>` holds `[e, e_hat]` (the true lumped
+//!   uncertainty and its estimate; e_hat NaN for controllers without one). Each quantity
+//!   is one view in the default blueprint, comparing the controllers. Angles in rad, depth
+//!   in m.
 //! - `events/<controller>`: text log of events (a run that stopped early and why).
 //!
 //! This is the only library crate that names rerun; f64 becomes f32 here.
 
-use std::collections::BTreeMap;
 use std::path::Path;
 
 use fathom_sim::{PlaneSample, RecordError, Recorder, RunInfo, Sample};
 use rerun::RecordingStream;
+use rerun::blueprint::{
+    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, Tabs,
+    TimePanel, TimeSeriesView,
+};
 
-/// Buffered `(sim_time, step, value)` columns of one scalar series.
-type SeriesBuffer = (Vec<f64>, Vec<i64>, Vec<f64>);
-
-/// Scalars per entity path sent in one column batch.
+/// Rows per series (and per vehicle pose column) sent in one `send_columns` batch.
 const BATCH: usize = 4096;
 
+/// The series of one plane, in the order [`RerunRecorder::plane`] fills them.
+const PLANE_SERIES: usize = 7;
+
+/// One entity's scalars, buffered and sent as columns: `width` values per row (a row of
+/// two draws two lines in one view, as `[z, z_d]` and `[e, e_hat]` do).
+///
+/// A one-value series drops the inside of a run of equal values (a step reference, a fin
+/// held at its limit): it keeps the first and the last row of the run, so the line drawn is
+/// the same and a piecewise-constant signal costs a few rows instead of one per sample.
+struct Buffer {
+    path: String,
+    width: usize,
+    t: Vec<f64>,
+    v: Vec<f64>,
+    /// The last value sent or buffered (one-value series).
+    last: Option<f64>,
+    /// The latest row equal to `last`, not yet buffered.
+    held: Option<(f64, f64)>,
+}
+
+impl Buffer {
+    fn new(path: String, width: usize) -> Self {
+        Self {
+            path,
+            width,
+            t: Vec::new(),
+            v: Vec::new(),
+            last: None,
+            held: None,
+        }
+    }
+
+    /// Add a row; `v[..width]` at `t`.
+    fn add(&mut self, t: f64, v: [f64; 2]) {
+        if self.width == 1 {
+            if self.last == Some(v[0]) {
+                self.held = Some((t, v[0]));
+                return;
+            }
+            if let Some((th, vh)) = self.held.take() {
+                self.t.push(th);
+                self.v.push(vh);
+            }
+            self.last = Some(v[0]);
+        }
+        self.t.push(t);
+        self.v.extend_from_slice(&v[..self.width]);
+    }
+
+    /// Buffer the held row (at the end of the run).
+    fn release(&mut self) {
+        if let Some((th, vh)) = self.held.take() {
+            self.t.push(th);
+            self.v.push(vh);
+        }
+    }
+}
+
+/// Buffered vehicle poses of one run, sent as `Transform3D` columns.
+#[derive(Default)]
+struct Poses {
+    t: Vec<f64>,
+    translation: Vec<[f32; 3]>,
+    quaternion: Vec<rerun::Quaternion>,
+}
+
+/// Per run: where its series start (steering, diving) and its pose buffer.
+struct RunSlots {
+    name: String,
+    planes: [Option<usize>; 2],
+    poses: Poses,
+    trajectory: Vec<[f32; 3]>,
+    last_traj_t: f64,
+}
+
 /// Records a run into a Rerun stream (a file, or memory for tests).
+///
+/// Every entity path is formatted once, in [`Recorder::begin`]; a sample only pushes
+/// numbers into column buffers, which go out as `send_columns` batches.
 pub struct RerunRecorder {
     rec: RecordingStream,
-    /// Scalars buffered per entity path `(sim_time, step, value)`, sent as columns: one
-    /// `send_columns` per path and batch instead of one `log` per value.
-    series: BTreeMap<String, SeriesBuffer>,
-    now: (f64, i64),
-    trajectories: BTreeMap<String, Vec<[f32; 3]>>,
-    linear: bool,
-    last_traj_t: BTreeMap<String, f64>,
+    series: Vec<Buffer>,
+    runs: Vec<RunSlots>,
 }
 
 fn backend(e: impl std::error::Error + Send + Sync + 'static) -> RecordError {
@@ -46,6 +122,8 @@ fn backend(e: impl std::error::Error + Send + Sync + 'static) -> RecordError {
     }
 }
 
+const PLANES: [&str; 2] = ["steering", "diving"];
+
 /// Quantities per plane: entity names for x[0], x[1], x[2], and the fin.
 fn names(plane: &str) -> ([&'static str; 3], &'static str) {
     if plane == "steering" {
@@ -53,6 +131,21 @@ fn names(plane: &str) -> ([&'static str; 3], &'static str) {
     } else {
         (["q", "theta", "z"], "delta_s")
     }
+}
+
+/// The entity paths of one plane and run, in the order of [`RerunRecorder::plane`], with
+/// the values per row.
+fn plane_paths(plane: &str, run: &str) -> [(String, usize); PLANE_SERIES] {
+    let ([a, b, c], fin) = names(plane);
+    [
+        (format!("plots/{plane}/{a}/{run}"), 1),
+        (format!("plots/{plane}/{b}/{run}"), 1),
+        (format!("plots/{plane}/{c}/{run}"), 2),
+        (format!("plots/{plane}/{c}/reference"), 1),
+        (format!("plots/{plane}/{fin}/{run}"), 1),
+        (format!("plots/{plane}/sigma/{run}"), 1),
+        (format!("plots/{plane}/uncertainty/{run}"), 2),
+    ]
 }
 
 impl RerunRecorder {
@@ -75,59 +168,119 @@ impl RerunRecorder {
     fn with_stream(rec: RecordingStream) -> Self {
         Self {
             rec,
-            series: BTreeMap::new(),
-            now: (0.0, 0),
-            trajectories: BTreeMap::new(),
-            linear: true,
-            last_traj_t: BTreeMap::new(),
+            series: Vec::new(),
+            runs: Vec::new(),
         }
     }
 
-    fn scalar(&mut self, path: &str, v: f64) -> Result<(), RecordError> {
-        if v.is_finite() {
-            let (t, step) = self.now;
-            let buf = self.series.entry(path.to_owned()).or_default();
-            buf.0.push(t);
-            buf.1.push(step);
-            buf.2.push(v);
-            if buf.2.len() >= BATCH {
-                self.flush_series(Some(path))?;
+    /// One row: `v[..width]` at `t`. A row whose first value is not finite is dropped; a
+    /// later one may be NaN (no estimate), which draws nothing.
+    fn push(&mut self, slot: usize, t: f64, v: [f64; 2]) -> Result<(), RecordError> {
+        if v[0].is_finite() {
+            let s = &mut self.series[slot];
+            s.add(t, v);
+            if s.t.len() >= BATCH {
+                self.flush_series(slot)?;
             }
         }
         Ok(())
     }
 
-    /// Send the buffered scalars of `only` (or of every path) as columns.
-    fn flush_series(&mut self, only: Option<&str>) -> Result<(), RecordError> {
-        for (path, (t, step, v)) in self.series.iter_mut() {
-            if v.is_empty() || only.is_some_and(|o| o != path) {
+    /// Send the buffered scalars of one series as columns on `sim_time`.
+    fn flush_series(&mut self, slot: usize) -> Result<(), RecordError> {
+        let s = &mut self.series[slot];
+        if s.v.is_empty() {
+            return Ok(());
+        }
+        let rows = s.t.len();
+        let times = rerun::TimeColumn::new_duration_secs("sim_time", s.t.drain(..));
+        let columns = rerun::Scalars::new(s.v.drain(..))
+            .columns(std::iter::repeat_n(s.width, rows))
+            .map_err(backend)?;
+        self.rec
+            .send_columns(s.path.as_str(), [times], columns)
+            .map_err(backend)
+    }
+
+    /// Send the buffered vehicle poses of run `i` as `Transform3D` columns.
+    fn flush_poses(&mut self, i: usize) -> Result<(), RecordError> {
+        let run = &mut self.runs[i];
+        let p = &mut run.poses;
+        if p.t.is_empty() {
+            return Ok(());
+        }
+        let times = rerun::TimeColumn::new_duration_secs("sim_time", p.t.drain(..));
+        let columns = rerun::Transform3D::update_fields()
+            .with_many_translation(p.translation.drain(..))
+            .with_many_quaternion(p.quaternion.drain(..))
+            .columns_of_unit_batches()
+            .map_err(backend)?;
+        self.rec
+            .send_columns(format!("world/{}/vehicle", run.name), [times], columns)
+            .map_err(backend)
+    }
+
+    fn plane(
+        &mut self,
+        base: usize,
+        first_run: bool,
+        t: f64,
+        p: &PlaneSample,
+    ) -> Result<(), RecordError> {
+        let rows = [
+            [p.x[0], 0.0],
+            [p.x[1], 0.0],
+            [p.x[2], p.x_d[2]],
+            [p.y_ref, 0.0],
+            [p.u, 0.0],
+            [p.sigma, 0.0],
+            [p.e, p.e_hat],
+        ];
+        for (k, v) in rows.into_iter().enumerate() {
+            // The raw reference is the same for every run: logged once.
+            if k == 3 && !first_run {
                 continue;
             }
-            let times = rerun::TimeColumn::new_duration_secs("sim_time", t.drain(..));
-            let steps = rerun::TimeColumn::new_sequence("step", step.drain(..));
-            let columns = rerun::Scalars::new(v.drain(..))
-                .columns_of_unit_batches()
-                .map_err(backend)?;
-            self.rec
-                .send_columns(path.as_str(), [times, steps], columns)
-                .map_err(backend)?;
+            self.push(base + k, t, v)?;
         }
         Ok(())
     }
 
-    fn plane(&mut self, plane: &str, run: &str, p: &PlaneSample) -> Result<(), RecordError> {
-        let (states, fin) = names(plane);
-        for (name, v) in states.iter().zip(p.x) {
-            self.scalar(&format!("plots/{plane}/{name}/{run}"), v)?;
+    /// The default layout: the 3D world beside one tab per plane, each a grid with one
+    /// time-series view per quantity holding every controller (so they compare at a glance),
+    /// on the `sim_time` timeline.
+    fn blueprint(&self, info: &RunInfo) -> Result<(), RecordError> {
+        let mut tabs: Vec<ContainerLike> = Vec::new();
+        for (plane, used) in PLANES.iter().zip([info.steering, info.diving]) {
+            if !used {
+                continue;
+            }
+            let (states, fin) = names(plane);
+            let quantities = [states[0], states[1], states[2], fin, "sigma", "uncertainty"];
+            let views: Vec<ContainerLike> = quantities
+                .iter()
+                .map(|q| {
+                    TimeSeriesView::new(*q)
+                        .with_origin(format!("plots/{plane}/{q}"))
+                        .into()
+                })
+                .collect();
+            tabs.push(Grid::new(views).with_name(*plane).into());
         }
-        let out = states[2];
-        self.scalar(&format!("plots/{plane}/{out}/{run}_desired"), p.x_d[2])?;
-        self.scalar(&format!("plots/{plane}/{out}/reference"), p.y_ref)?;
-        self.scalar(&format!("plots/{plane}/{fin}/{run}"), p.u)?;
-        self.scalar(&format!("plots/{plane}/sigma/{run}"), p.sigma)?;
-        self.scalar(&format!("plots/{plane}/uncertainty/{run}_e"), p.e)?;
-        self.scalar(&format!("plots/{plane}/uncertainty/{run}_e_hat"), p.e_hat)?;
-        Ok(())
+        let plots: ContainerLike = Tabs::new(tabs).into();
+        let root: ContainerLike = if info.linear {
+            plots
+        } else {
+            Horizontal::new([
+                Spatial3DView::new("world").with_origin("world").into(),
+                plots,
+            ])
+            .into()
+        };
+        Blueprint::new(root)
+            .with_time_panel(TimePanel::new().with_timeline("sim_time"))
+            .send(&self.rec, BlueprintActivation::default())
+            .map_err(backend)
     }
 }
 
@@ -174,7 +327,7 @@ pub fn hull_mesh(length: f64, diameter: f64) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
 
 impl Recorder for RerunRecorder {
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
-        self.linear = info.linear;
+        self.blueprint(info)?;
         // A linear plane model has no pose: no 3D view for it.
         if !info.linear {
             self.rec
@@ -203,70 +356,67 @@ impl Recorder for RerunRecorder {
                     )
                     .map_err(backend)?;
             }
-            for plane in ["steering", "diving"] {
-                if (plane == "steering" && !info.steering) || (plane == "diving" && !info.diving) {
+            let mut slots = RunSlots {
+                name: run.clone(),
+                planes: [None, None],
+                poses: Poses::default(),
+                trajectory: Vec::new(),
+                last_traj_t: f64::NEG_INFINITY,
+            };
+            for (pi, (plane, used)) in PLANES.iter().zip([info.steering, info.diving]).enumerate() {
+                if !used {
                     continue;
                 }
-                let (states, fin) = names(plane);
+                let (states, _) = names(plane);
                 let out = states[2];
-                let mut series: Vec<(String, String, [u8; 3])> = states
-                    .iter()
-                    .chain(&[fin, "sigma"])
-                    .map(|q| {
-                        (
-                            format!("plots/{plane}/{q}/{run}"),
-                            format!("{q} {run}"),
-                            [r, g, b],
-                        )
-                    })
-                    .collect();
                 let light = [r / 2 + 127, g / 2 + 127, b / 2 + 127];
-                series.push((
-                    format!("plots/{plane}/{out}/{run}_desired"),
-                    format!("{out}_d {run}"),
-                    light,
-                ));
-                series.push((
-                    format!("plots/{plane}/uncertainty/{run}_e"),
-                    format!("e {run}"),
-                    [r, g, b],
-                ));
-                series.push((
-                    format!("plots/{plane}/uncertainty/{run}_e_hat"),
-                    format!("e_hat {run}"),
-                    light,
-                ));
-                if i == 0 {
-                    series.push((
-                        format!("plots/{plane}/{out}/reference"),
-                        format!("{out} reference"),
-                        [200, 200, 200],
-                    ));
-                }
-                for (path, label, [r, g, b]) in series {
-                    self.rec
-                        .log_static(
-                            path,
-                            &rerun::SeriesLines::new()
-                                .with_names([label])
-                                .with_colors([rerun::Color::from_rgb(r, g, b)]),
-                        )
-                        .map_err(backend)?;
+                let base = self.series.len();
+                slots.planes[pi] = Some(base);
+                let paths = plane_paths(plane, run);
+                let fin = names(plane).1;
+                let labels: [Vec<String>; PLANE_SERIES] = [
+                    vec![format!("{} {run}", states[0])],
+                    vec![format!("{} {run}", states[1])],
+                    vec![format!("{out} {run}"), format!("{out}_d {run}")],
+                    vec![format!("{out} reference")],
+                    vec![format!("{fin} {run}")],
+                    vec![format!("sigma {run}")],
+                    vec![format!("e {run}"), format!("e_hat {run}")],
+                ];
+                let colour = |c: [u8; 3]| rerun::Color::from_rgb(c[0], c[1], c[2]);
+                let (solid, pale) = (colour([r, g, b]), colour(light));
+                for (k, ((path, width), label)) in paths.into_iter().zip(labels).enumerate() {
+                    let colours = match (k, width) {
+                        (3, _) => vec![colour([200, 200, 200])],
+                        (_, 2) => vec![solid, pale],
+                        _ => vec![solid],
+                    };
+                    if k != 3 || i == 0 {
+                        self.rec
+                            .log_static(
+                                path.as_str(),
+                                &rerun::SeriesLines::new()
+                                    .with_names(label)
+                                    .with_colors(colours),
+                            )
+                            .map_err(backend)?;
+                    }
+                    self.series.push(Buffer::new(path, width));
                 }
             }
+            self.runs.push(slots);
         }
         Ok(())
     }
 
     fn record(&mut self, run: &str, s: &Sample) -> Result<(), RecordError> {
-        self.now = (s.t, s.step as i64);
-        self.rec.set_duration_secs("sim_time", s.t);
-        self.rec.set_time_sequence("step", s.step as i64);
-        if let Some(p) = &s.steering {
-            self.plane("steering", run, p)?;
-        }
-        if let Some(p) = &s.diving {
-            self.plane("diving", run, p)?;
+        let Some(i) = self.runs.iter().position(|r| r.name == run) else {
+            return Ok(());
+        };
+        for (pi, p) in [&s.steering, &s.diving].into_iter().enumerate() {
+            if let (Some(p), Some(base)) = (p, self.runs[i].planes[pi]) {
+                self.plane(base, i == 0, s.t, p)?;
+            }
         }
         if let Some(v) = &s.vehicle {
             let [x, y, z, phi, theta, psi] = v.eta;
@@ -279,26 +429,19 @@ impl Recorder for RerunRecorder {
             let qy = cr * sp * cy + sr * cp * sy;
             let qz = cr * cp * sy - sr * sp * cy;
             let pos = [x as f32, y as f32, z as f32];
-            self.rec
-                .log(
-                    format!("world/{run}/vehicle"),
-                    &rerun::Transform3D::from_translation_rotation(
-                        pos,
-                        rerun::Quaternion::from_xyzw([qx as f32, qy as f32, qz as f32, qw as f32]),
-                    ),
-                )
-                .map_err(backend)?;
+            let slots = &mut self.runs[i];
+            slots.poses.t.push(s.t);
+            slots.poses.translation.push(pos);
+            slots.poses.quaternion.push(rerun::Quaternion::from_xyzw([
+                qx as f32, qy as f32, qz as f32, qw as f32,
+            ]));
             // Keep a point every 0.5 s for the trajectory.
-            let last = self
-                .last_traj_t
-                .entry(run.to_owned())
-                .or_insert(f64::NEG_INFINITY);
-            if s.t - *last >= 0.5 {
-                *last = s.t;
-                self.trajectories
-                    .entry(run.to_owned())
-                    .or_default()
-                    .push(pos);
+            if s.t - slots.last_traj_t >= 0.5 {
+                slots.last_traj_t = s.t;
+                slots.trajectory.push(pos);
+            }
+            if slots.poses.t.len() >= BATCH {
+                self.flush_poses(i)?;
             }
         }
         Ok(())
@@ -312,14 +455,21 @@ impl Recorder for RerunRecorder {
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {
-        self.flush_series(None)?;
-        for (run, points) in &self.trajectories {
-            self.rec
-                .log_static(
-                    format!("world/{run}/trajectory"),
-                    &rerun::LineStrips3D::new([points.clone()]),
-                )
-                .map_err(backend)?;
+        for slot in 0..self.series.len() {
+            self.series[slot].release();
+            self.flush_series(slot)?;
+        }
+        for i in 0..self.runs.len() {
+            self.flush_poses(i)?;
+            let run = &self.runs[i];
+            if !run.trajectory.is_empty() {
+                self.rec
+                    .log_static(
+                        format!("world/{}/trajectory", run.name),
+                        &rerun::LineStrips3D::new([run.trajectory.clone()]),
+                    )
+                    .map_err(backend)?;
+            }
         }
         self.rec.flush_blocking().map_err(backend)
     }
@@ -344,4 +494,62 @@ pub fn write_series(path: &Path, series: &[Series]) -> Result<(), RecordError> {
             .map_err(backend)?;
     }
     rec.flush_blocking().map_err(backend)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Buffer;
+
+    /// Linear interpolation of the rows `(t, v)` at `x`.
+    fn interp(t: &[f64], v: &[f64], x: f64) -> f64 {
+        let i = t.partition_point(|&ti| ti <= x).clamp(1, t.len() - 1);
+        let (t0, t1, v0, v1) = (t[i - 1], t[i], v[i - 1], v[i]);
+        if t1 <= t0 {
+            v1
+        } else {
+            v0 + (v1 - v0) * (x - t0) / (t1 - t0)
+        }
+    }
+
+    #[test]
+    fn runs_of_equal_values_keep_their_ends_and_draw_the_same_line() {
+        // A step reference and a saturating fin, sampled at 20 Hz for 100 s.
+        let signals: [fn(f64) -> f64; 3] = [
+            |t| {
+                if t < 30.0 {
+                    10.0
+                } else if t < 60.0 {
+                    20.0
+                } else {
+                    30.0
+                }
+            },
+            |t| (0.1 * t).sin().clamp(-0.5, 0.5),
+            |t| (0.3 * t).cos(),
+        ];
+        for (k, f) in signals.iter().enumerate() {
+            let mut b = Buffer::new("x".into(), 1);
+            let times: Vec<f64> = (0..=2000).map(|i| i as f64 * 0.05).collect();
+            for &t in &times {
+                b.add(t, [f(t), 0.0]);
+            }
+            b.release();
+            for &t in &times {
+                let drawn = interp(&b.t, &b.v, t);
+                assert!(
+                    (drawn - f(t)).abs() < 1e-12,
+                    "signal {k} at t = {t}: {drawn}"
+                );
+            }
+            match k {
+                0 => assert_eq!(b.t.len(), 6, "two rows per constant piece"),
+                2 => assert_eq!(
+                    b.t.len(),
+                    times.len(),
+                    "nothing dropped from a varying signal"
+                ),
+                _ => assert!(b.t.len() < times.len()),
+            }
+        }
+    }
 }

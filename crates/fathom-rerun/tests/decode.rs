@@ -87,7 +87,7 @@ fn recording_decodes_with_the_expected_entities_and_rows() {
     }
     assert!(
         rows.contains_key("/plots/diving/sigma/ude-smc")
-            && rows.contains_key("/plots/diving/uncertainty/ude-smc_e_hat")
+            && rows.contains_key("/plots/diving/uncertainty/ude-smc")
     );
     assert!(rows.contains_key("/world"), "view coordinates");
 }

@@ -200,6 +200,9 @@ pub enum ReferenceKind {
     Steps,
     /// `offset + amplitude sin(2 pi t / period)`.
     Sine,
+    /// Piecewise linear through `(times[i], values[i])`, held before the first and after
+    /// the last point.
+    Piecewise,
 }
 
 /// A reference signal, passed through the plane's prefilter.
@@ -238,6 +241,14 @@ impl Reference {
                     Some(v) => *v,
                     None => self.values_deg.get(i).map_or(0.0, |v| v.to_radians()),
                 }
+            }
+            ReferenceKind::Piecewise => {
+                let v: Vec<f64> = if self.values.is_empty() {
+                    self.values_deg.iter().map(|v| v.to_radians()).collect()
+                } else {
+                    self.values.clone()
+                };
+                piecewise_linear(&self.times, &v, t)
             }
             ReferenceKind::Sine => {
                 let a = deg(self.amplitude, self.amplitude_deg);
@@ -296,12 +307,40 @@ pub struct Uncertainty {
     pub seed: u64,
 }
 
-/// A constant ocean current.
+/// How the current speed varies in time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CurrentKind {
+    /// `speed` throughout.
+    #[default]
+    Constant,
+    /// `speed + amplitude sin(2 pi t / period)`.
+    Sinusoidal,
+    /// `speed` plus a first-order Gauss-Markov deviation of standard deviation `sigma` and
+    /// correlation time `time_constant`, drawn from `seed`.
+    GaussMarkov,
+}
+
+/// An ocean current in NED: horizontal speed and direction, and a vertical part.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CurrentSpec {
-    /// Horizontal speed (m/s).
+    /// `constant` (default), `sinusoidal` or `gauss-markov`.
+    #[serde(default)]
+    pub kind: CurrentKind,
+    /// Horizontal speed, or its mean (m/s).
     pub speed: f64,
+    /// `sinusoidal`: amplitude of the speed variation (m/s).
+    pub amplitude: Option<f64>,
+    /// `sinusoidal`: period (s).
+    pub period: Option<f64>,
+    /// `gauss-markov`: stationary standard deviation of the speed (m/s).
+    pub sigma: Option<f64>,
+    /// `gauss-markov`: correlation time (s).
+    pub time_constant: Option<f64>,
+    /// `gauss-markov`: seed of the noise (ChaCha8).
+    #[serde(default)]
+    pub seed: u64,
     /// Direction it flows towards, from north (deg).
     #[serde(default)]
     pub direction_deg: f64,
@@ -355,6 +394,8 @@ pub struct ControllerSpec {
     pub kp: Option<f64>,
     pub ki: Option<f64>,
     pub kd: Option<f64>,
+    /// PID gains designed on the nominal linear model instead of given.
+    pub tune: Option<PidTune>,
     pub derivative_filter: Option<f64>,
     /// Fin limit (rad); default 0.5.
     pub fin_max: Option<f64>,
@@ -394,6 +435,44 @@ impl ControllerSpec {
     }
 }
 
+/// PID design by loop shaping on the nominal plane model (`fathom_control::pid::tune`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PidTune {
+    /// Crossover frequency (rad/s).
+    pub crossover: f64,
+    /// Phase margin at the crossover (deg); default 60, MATLAB's PID tuner target.
+    #[serde(default = "default_phase_margin")]
+    pub phase_margin_deg: f64,
+    /// The integral zero sits this factor below the crossover; default 10.
+    #[serde(default = "default_integral_ratio")]
+    pub integral_ratio: f64,
+}
+
+fn default_phase_margin() -> f64 {
+    60.0
+}
+fn default_integral_ratio() -> f64 {
+    10.0
+}
+
+/// Linear interpolation through `(times[i], values[i])`, held outside; `times` increasing.
+fn piecewise_linear(times: &[f64], values: &[f64], t: f64) -> f64 {
+    let n = times.len().min(values.len());
+    if n == 0 {
+        return 0.0;
+    }
+    let i = times[..n].partition_point(|&ti| ti <= t);
+    if i == 0 {
+        return values[0];
+    }
+    if i == n {
+        return values[n - 1];
+    }
+    let (t0, t1) = (times[i - 1], times[i]);
+    values[i - 1] + (values[i] - values[i - 1]) * (t - t0) / (t1 - t0)
+}
+
 fn default_log_rate() -> f64 {
     20.0
 }
@@ -427,6 +506,39 @@ impl Default for OutputSpec {
             metrics: None,
             log_rate: default_log_rate(),
             settle: default_settle(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn piecewise_reference_interpolates_between_its_points_and_holds_outside() {
+        let r = Reference {
+            kind: ReferenceKind::Piecewise,
+            value: None,
+            value_deg: None,
+            times: vec![10.0, 20.0, 40.0],
+            values: vec![5.0, 15.0, 15.0],
+            values_deg: vec![],
+            amplitude: None,
+            amplitude_deg: None,
+            period: None,
+            offset: None,
+            offset_deg: None,
+            prefilter_omega: None,
+        };
+        for (t, want) in [
+            (0.0, 5.0),
+            (10.0, 5.0),
+            (12.5, 7.5),
+            (20.0, 15.0),
+            (30.0, 15.0),
+            (99.0, 15.0),
+        ] {
+            assert!((r.at(t) - want).abs() < 1e-12, "t = {t}: {}", r.at(t));
         }
     }
 }

@@ -1,6 +1,9 @@
 //! Range and consistency checks; each failure names its key path.
 
-use crate::{ControllerKind, ControllerSpec, Plane, PlantKind, Reference, ReferenceKind, Scene};
+use crate::{
+    ControllerKind, ControllerSpec, CurrentKind, CurrentSpec, Plane, PlantKind, Reference,
+    ReferenceKind, Scene,
+};
 
 type Check = Result<(), (String, String)>;
 
@@ -143,16 +146,8 @@ pub(crate) fn validate(s: &Scene) -> Check {
             format!("must be in [0, 100), got {}", u.percent),
         ));
     }
-    if let Some(c) = env.current
-        && !(c.speed.is_finite()
-            && c.speed >= 0.0
-            && c.direction_deg.is_finite()
-            && c.vertical.is_finite())
-    {
-        return Err((
-            "environment.current".into(),
-            "speed >= 0 and finite direction_deg, vertical are needed".into(),
-        ));
+    if let Some(c) = env.current {
+        current(&c)?;
     }
     positive(
         "output.log_rate",
@@ -240,13 +235,46 @@ fn controller(path: &str, c: &ControllerSpec) -> Check {
             }
         }
         ControllerKind::Pid => {
-            for (name, v) in [("kp", c.kp), ("ki", c.ki), ("kd", c.kd)] {
-                match v {
-                    Some(v) if v.is_finite() => {}
-                    Some(v) => {
-                        return Err((format!("{path}.{name}"), format!("must be finite, got {v}")));
+            if let Some(t) = c.tune {
+                if c.kp.is_some() || c.ki.is_some() || c.kd.is_some() {
+                    return Err((
+                        format!("{path}.tune"),
+                        "give the gains `kp`, `ki`, `kd` or `tune`, not both".into(),
+                    ));
+                }
+                positive(
+                    &format!("{path}.tune.crossover"),
+                    t.crossover,
+                    "the crossover (rad/s)",
+                )?;
+                positive(
+                    &format!("{path}.tune.integral_ratio"),
+                    t.integral_ratio,
+                    "the integral ratio",
+                )?;
+                if !(t.phase_margin_deg > 0.0 && t.phase_margin_deg < 90.0) {
+                    return Err((
+                        format!("{path}.tune.phase_margin_deg"),
+                        format!("must be in (0, 90) deg, got {}", t.phase_margin_deg),
+                    ));
+                }
+            } else {
+                for (name, v) in [("kp", c.kp), ("ki", c.ki), ("kd", c.kd)] {
+                    match v {
+                        Some(v) if v.is_finite() => {}
+                        Some(v) => {
+                            return Err((
+                                format!("{path}.{name}"),
+                                format!("must be finite, got {v}"),
+                            ));
+                        }
+                        None => {
+                            return Err((
+                                format!("{path}.kind"),
+                                format!("PID needs `{name}` (or `tune` to design the gains)"),
+                            ));
+                        }
                     }
-                    None => return Err((format!("{path}.kind"), format!("PID needs `{name}`"))),
                 }
             }
             if let Some(t) = c.derivative_filter {
@@ -272,6 +300,67 @@ fn controller(path: &str, c: &ControllerSpec) -> Check {
                 ));
             }
             times(&format!("{path}.times"), &c.times)?;
+        }
+    }
+    Ok(())
+}
+
+fn current(c: &CurrentSpec) -> Check {
+    let key = "environment.current";
+    if !(c.speed.is_finite()
+        && c.speed >= 0.0
+        && c.direction_deg.is_finite()
+        && c.vertical.is_finite())
+    {
+        return Err((
+            key.into(),
+            "speed >= 0 and finite direction_deg, vertical are needed".into(),
+        ));
+    }
+    let given = |name: &str, v: Option<f64>| -> Result<f64, (String, String)> {
+        v.ok_or_else(|| {
+            (
+                format!("{key}.kind"),
+                format!(
+                    "a {} current needs `{name}`",
+                    match c.kind {
+                        CurrentKind::Constant => "constant",
+                        CurrentKind::Sinusoidal => "sinusoidal",
+                        CurrentKind::GaussMarkov => "gauss-markov",
+                    }
+                ),
+            )
+        })
+    };
+    match c.kind {
+        CurrentKind::Constant => {}
+        CurrentKind::Sinusoidal => {
+            let a = given("amplitude", c.amplitude)?;
+            if !(a.is_finite() && a >= 0.0) {
+                return Err((
+                    format!("{key}.amplitude"),
+                    format!("must be >= 0 m/s, got {a}"),
+                ));
+            }
+            positive(
+                &format!("{key}.period"),
+                given("period", c.period)?,
+                "the period (s)",
+            )?;
+        }
+        CurrentKind::GaussMarkov => {
+            let sigma = given("sigma", c.sigma)?;
+            if !(sigma.is_finite() && sigma >= 0.0) {
+                return Err((
+                    format!("{key}.sigma"),
+                    format!("must be >= 0 m/s, got {sigma}"),
+                ));
+            }
+            positive(
+                &format!("{key}.time_constant"),
+                given("time_constant", c.time_constant)?,
+                "the correlation time (s)",
+            )?;
         }
     }
     Ok(())
@@ -304,12 +393,19 @@ fn reference(path: &str, r: &Reference) -> Check {
                 ));
             }
         }
-        ReferenceKind::Steps => {
+        ReferenceKind::Steps | ReferenceKind::Piecewise => {
             let n = r.values.len().max(r.values_deg.len());
             if n == 0 || (!r.values.is_empty() && !r.values_deg.is_empty()) {
                 return Err((
                     format!("{path}.values"),
-                    "steps need `values` or `values_deg`, not both".into(),
+                    format!(
+                        "{} need `values` or `values_deg`, not both",
+                        if r.kind == ReferenceKind::Steps {
+                            "steps"
+                        } else {
+                            "a piecewise reference"
+                        }
+                    ),
                 ));
             }
             if r.times.len() != n {

@@ -6,6 +6,7 @@
 //! over the step) -> recorders (at the logging rate). A run is single-threaded and
 //! deterministic: the same scene gives bit-identical samples.
 
+pub mod environment;
 mod error;
 pub mod metrics;
 pub mod recorder;

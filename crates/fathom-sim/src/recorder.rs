@@ -34,6 +34,8 @@ pub struct VehicleSample {
     pub fins: [f64; 4],
     /// Propeller speed (rpm).
     pub n_rpm: f64,
+    /// The ocean current's velocity in NED `[north east down]` (m/s) over this step.
+    pub current: [f64; 3],
 }
 
 /// Everything logged at one instant of one run.
@@ -216,8 +218,26 @@ impl<W: Write> Recorder for CsvRecorder<W> {
         }
         if self.vehicle {
             for c in [
-                "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r", "delta_r",
-                "delta_s", "delta_bp", "delta_bs", "n_rpm",
+                "x",
+                "y",
+                "z",
+                "phi",
+                "theta",
+                "psi",
+                "u",
+                "v",
+                "w",
+                "p",
+                "q",
+                "r",
+                "delta_r",
+                "delta_s",
+                "delta_bp",
+                "delta_bs",
+                "n_rpm",
+                "current_n",
+                "current_e",
+                "current_d",
             ] {
                 cols.push(format!("vehicle_{c}"));
             }
@@ -246,11 +266,18 @@ impl<W: Write> Recorder for CsvRecorder<W> {
         if self.vehicle {
             match &s.vehicle {
                 Some(v) => {
-                    for x in v.eta.iter().chain(&v.nu).chain(&v.fins).chain(&[v.n_rpm]) {
+                    for x in v
+                        .eta
+                        .iter()
+                        .chain(&v.nu)
+                        .chain(&v.fins)
+                        .chain(&[v.n_rpm])
+                        .chain(&v.current)
+                    {
                         row.push(fmt_value(*x));
                     }
                 }
-                None => row.extend(std::iter::repeat_n(String::new(), 17)),
+                None => row.extend(std::iter::repeat_n(String::new(), 20)),
             }
         }
         writeln!(self.out, "{}", row.join(",")).map_err(Self::io)

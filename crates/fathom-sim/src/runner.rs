@@ -12,6 +12,7 @@ use fathom_scene::{ControllerKind, ControllerSpec, IntegratorKind, Plane, PlantK
 use nalgebra::{RowVector3, Vector3};
 
 use crate::SimError;
+use crate::environment::CurrentProcess;
 use crate::metrics::{PlaneAccumulator, RunMetrics};
 use crate::recorder::{PlaneSample, Recorder, RunInfo, Sample, VehicleSample};
 use crate::scenario::{AnyVehicle, Scenario};
@@ -131,11 +132,22 @@ fn build_controller(
             (Box::new(c), Some(s.s))
         }
         ControllerKind::Pid => {
-            let gains = PidGains {
-                kp: spec.kp.unwrap_or(0.0),
-                ki: spec.ki.unwrap_or(0.0),
-                kd: spec.kd.unwrap_or(0.0),
-                derivative_filter: spec.derivative_filter.unwrap_or(0.1),
+            let derivative_filter = spec.derivative_filter.unwrap_or(0.1);
+            let gains = match spec.tune {
+                // Loop shaping on the nominal model the other controllers are designed on.
+                Some(t) => fathom_control::pid::tune(
+                    nominal,
+                    t.crossover,
+                    t.phase_margin_deg,
+                    t.integral_ratio,
+                    derivative_filter,
+                ),
+                None => PidGains {
+                    kp: spec.kp.unwrap_or(0.0),
+                    ki: spec.ki.unwrap_or(0.0),
+                    kd: spec.kd.unwrap_or(0.0),
+                    derivative_filter,
+                },
             };
             (
                 Box::new(Pid::new(gains, period).map_err(|e| ctrl_err(key, e))?),
@@ -230,7 +242,9 @@ struct NonlinearSim<'v, V: Trimmable> {
     vehicle: &'v V,
     x: V::State,
     base: V::Command,
+    /// The current over the step being taken (from `currents`).
     current: Current,
+    currents: CurrentProcess,
     disturbance: Option<(f64, f64)>,
     stepper: Stepper,
 }
@@ -277,6 +291,10 @@ impl<V: Trimmable> PlantSim for NonlinearSim<'_, V> {
             Stepper::Rk4(s) => s.advance::<_, ModelError, _>(f, t, &self.x, h)?.0,
             Stepper::Dopri5(s) => s.advance::<_, ModelError, _>(f, t, &self.x, h)?.0,
         };
+        if self.currents.varies() {
+            self.currents.advance(h);
+            self.current = self.currents.at(t + h);
+        }
         Ok(())
     }
     fn vehicle(&self) -> Option<VehicleSample> {
@@ -291,6 +309,11 @@ impl<V: Trimmable> PlantSim for NonlinearSim<'_, V> {
             nu: [s[0], s[1], s[2], s[3], s[4], s[5]],
             fins,
             n_rpm: self.vehicle.propeller(&self.x, &u),
+            current: [
+                self.current.speed * self.current.direction.cos(),
+                self.current.speed * self.current.direction.sin(),
+                self.current.vertical,
+            ],
         })
     }
     fn check(&self) -> Result<(), (String, String)> {
@@ -489,19 +512,31 @@ fn run_set<V: Trimmable>(
                 })?)
             }
         };
-        let current = scene
-            .environment
-            .current
-            .map_or(Current::NONE, |c| Current {
-                speed: c.speed,
-                direction: c.direction_deg.to_radians(),
-                vertical: c.vertical,
-            });
+        let currents = CurrentProcess::new(scene.environment.current);
+        // The vehicle starts in its trimmed motion through the water: the velocity components
+        // the scene does not set are the trim's plus the current's (MSS body form,
+        // fathom_model::Current::body); those it sets are over the ground, as the state is.
+        {
+            let s = x.as_mut_slice();
+            let trig = fathom_model::kinematics::EulerTrig::new(s[9], s[10], s[11]);
+            let (nu_c, _) = currents.at(0.0).body(
+                fathom_model::current::CurrentFrame::Mss,
+                &trig,
+                s[11],
+                &Vector3::zeros(),
+            );
+            for (i, set) in [init.u, init.v, init.w].into_iter().enumerate() {
+                if set.is_none() {
+                    s[i] += nu_c[i];
+                }
+            }
+        }
         Box::new(NonlinearSim {
             vehicle,
             x,
             base: u,
-            current,
+            current: currents.at(0.0),
+            currents,
             disturbance,
             stepper,
         })
@@ -526,9 +561,12 @@ fn run_set<V: Trimmable>(
             Plane::Diving => scene.reference.diving.clone(),
         };
         let omega = reference.as_ref().and_then(|r| r.prefilter_omega);
-        let stepwise = reference
-            .as_ref()
-            .is_none_or(|r| r.kind != fathom_scene::ReferenceKind::Sine);
+        let stepwise = reference.as_ref().is_none_or(|r| {
+            matches!(
+                r.kind,
+                fathom_scene::ReferenceKind::Constant | fathom_scene::ReferenceKind::Steps
+            )
+        });
         let prefilter = match plane {
             Plane::Steering => Prefilter::Steering(SteeringPrefilter::new(
                 omega.unwrap_or(OMEGA_STEERING),

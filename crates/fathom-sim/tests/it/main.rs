@@ -4,6 +4,7 @@
 
 #![allow(missing_docs, reason = "tests")]
 
+mod environment;
 mod paper;
 mod runner;
 

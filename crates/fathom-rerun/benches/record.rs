@@ -1,0 +1,73 @@
+//! What a Rerun recording costs a run (`cargo bench -p fathom-rerun`): the paper's 2000 s
+//! diving run at a 0.01 s step (200 000 RK4 steps, one UDE-SMC), without a recorder and with
+//! the Rerun file recorder at 20 Hz. Figures: `docs/PERFORMANCE.md`.
+
+#![allow(missing_docs, reason = "criterion macros")]
+
+use std::sync::atomic::AtomicBool;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use fathom_rerun::RerunRecorder;
+use fathom_scene::SceneSource;
+use fathom_sim::{Recorder, Scenario};
+
+/// `scenes/paper/diving_current_40.toml` with its UDE-SMC only, logged at 20 Hz.
+const SCENE: &str = r#"
+name = "bench-diving"
+[vehicle]
+model = "nps-auv2"
+[plant]
+kind = "linear"
+plane = "diving"
+speed = 1.2
+[simulation]
+duration = 2000.0
+step = 0.01
+[reference.diving]
+kind = "steps"
+times = [0.0, 500.0, 1000.0, 1500.0]
+values = [10.0, 20.0, 30.0, 40.0]
+prefilter_omega = 0.25
+[environment]
+disturbance = { amplitude = 0.1, omega = 0.02 }
+uncertainty = { percent = 40.0 }
+[[controller]]
+name = "ude-smc"
+diving = { kind = "ude-smc", surface = [10.33, 30.16, -2.19], k = 1.0, tau = 0.1, fin_max = 0.5 }
+[output]
+log_rate = 20.0
+"#;
+
+fn benches(c: &mut Criterion) {
+    let scene = SceneSource::new("bench.toml", SCENE)
+        .parse()
+        .expect("scene");
+    let sc = Scenario::build(&scene).expect("scenario");
+    let stop = AtomicBool::new(false);
+    let path = std::env::temp_dir().join(format!("fathom-bench-{}.rrd", std::process::id()));
+    let mut g = c.benchmark_group("diving_2000s");
+    g.sample_size(20);
+    g.bench_function("no_recorder", |b| {
+        b.iter(|| fathom_sim::run(&sc, &mut [], &stop, &mut |_, _| {}).expect("run"));
+    });
+    g.bench_function("rerun_file_20hz", |b| {
+        b.iter(|| {
+            let mut rr = RerunRecorder::to_file(&path).expect("sink");
+            let mut recs: [&mut dyn Recorder; 1] = [&mut rr];
+            fathom_sim::run(&sc, &mut recs, &stop, &mut |_, _| {}).expect("run")
+        });
+    });
+    g.bench_function("rerun_memory_20hz", |b| {
+        b.iter(|| {
+            let (mut rr, storage) = RerunRecorder::memory().expect("sink");
+            let mut recs: [&mut dyn Recorder; 1] = [&mut rr];
+            fathom_sim::run(&sc, &mut recs, &stop, &mut |_, _| {}).expect("run");
+            storage
+        });
+    });
+    g.finish();
+    let _ = std::fs::remove_file(&path);
+}
+
+criterion_group!(record, benches);
+criterion_main!(record);
