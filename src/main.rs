@@ -2,6 +2,7 @@
 //!
 //! Exit codes: 0 success, 1 a run that failed, 2 bad input (arguments, files, values).
 
+mod check_vehicle;
 mod eval;
 mod failure;
 mod figures;
@@ -26,7 +27,8 @@ use crate::failure::Failure;
     fathom eval --vehicle nps-auv2 --input tests/reference/npsauv_xdot.csv > xdot.csv\n  \
     fathom eval --vehicle remus100 --input states.csv --corrected\n  \
     fathom linearize --vehicle nps-auv2 --speed 1.2 --json\n  \
-    fathom validate --vehicle nps-auv2 --speed 0.8,1.2,1.8 --plots plots/\n\n\
+    fathom validate --vehicle nps-auv2 --speed 0.8,1.2,1.8 --plots plots/\n  \
+    fathom check-vehicle --vehicle remus100\n\n\
     Exit codes: 0 success, 1 the run failed, 2 bad input.")]
 struct Cli {
     #[command(subcommand)]
@@ -40,6 +42,7 @@ enum Command {
     Eval(eval::EvalArgs),
     Linearize(linearize::LinearizeArgs),
     Validate(validate::ValidateArgs),
+    CheckVehicle(check_vehicle::CheckVehicleArgs),
 }
 
 fn main() -> ExitCode {
@@ -50,6 +53,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval::run(&args),
         Command::Linearize(args) => linearize::run(&args),
         Command::Validate(args) => validate::run(&args),
+        Command::CheckVehicle(args) => check_vehicle::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

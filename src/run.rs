@@ -55,7 +55,10 @@ pub fn load_scene(path: &Path) -> Result<(SceneSource, Scene), Failure> {
         ))
     })?;
     let source = SceneSource::new(path, text);
-    let scene = source.parse().map_err(Failure::input)?;
+    // The files a scene names (a seabed grid) are read here, relative to the scene.
+    let scene = source
+        .parse_with_files(|p| std::fs::read_to_string(p))
+        .map_err(Failure::input)?;
     Ok((source, scene))
 }
 

@@ -63,7 +63,7 @@ impl Buffer {
     }
 
     /// Add a row; `v[..width]` at `t`.
-    fn add(&mut self, t: f64, v: [f64; 2]) {
+    fn add(&mut self, t: f64, v: &[f64]) {
         if self.width == 1 {
             if self.last == Some(v[0]) {
                 self.held = Some((t, v[0]));
@@ -100,6 +100,8 @@ struct Poses {
 struct RunSlots {
     name: String,
     planes: [Option<usize>; 2],
+    /// First series of the range sensors (one per sensor, a value per beam).
+    sensors: Option<usize>,
     poses: Poses,
     trajectory: Vec<[f32; 3]>,
     last_traj_t: f64,
@@ -113,6 +115,8 @@ pub struct RerunRecorder {
     rec: RecordingStream,
     series: Vec<Buffer>,
     runs: Vec<RunSlots>,
+    /// The sensors' names, beam directions (body) and maximum ranges.
+    sensors: Vec<fathom_sim::world::SensorGeometry>,
 }
 
 fn backend(e: impl std::error::Error + Send + Sync + 'static) -> RecordError {
@@ -170,12 +174,13 @@ impl RerunRecorder {
             rec,
             series: Vec::new(),
             runs: Vec::new(),
+            sensors: Vec::new(),
         }
     }
 
     /// One row: `v[..width]` at `t`. A row whose first value is not finite is dropped; a
     /// later one may be NaN (no estimate), which draws nothing.
-    fn push(&mut self, slot: usize, t: f64, v: [f64; 2]) -> Result<(), RecordError> {
+    fn push(&mut self, slot: usize, t: f64, v: &[f64]) -> Result<(), RecordError> {
         if v[0].is_finite() {
             let s = &mut self.series[slot];
             s.add(t, v);
@@ -241,7 +246,68 @@ impl RerunRecorder {
             if k == 3 && !first_run {
                 continue;
             }
-            self.push(base + k, t, v)?;
+            self.push(base + k, t, &v)?;
+        }
+        Ok(())
+    }
+
+    /// The range of every beam as series, and the rays drawn from the vehicle (in its body
+    /// frame, under `world/<run>/vehicle/sensors/<name>`, so the vehicle's transform places
+    /// them); a beam with no return is drawn to its maximum range, dimmed.
+    fn sensor_rays(&mut self, i: usize, base: usize, s: &Sample) -> Result<(), RecordError> {
+        let mut k = 0;
+        let run = self.runs[i].name.clone();
+        self.rec.set_duration_secs("sim_time", s.t);
+        for (c, sensor) in self.sensors.clone().iter().enumerate() {
+            let n = sensor.directions.len();
+            let ranges = &s.ranges[k..(k + n).min(s.ranges.len())];
+            k += n;
+            let finite: Vec<f64> = ranges
+                .iter()
+                .map(|r| if r.is_finite() { *r } else { f64::NAN })
+                .collect();
+            if finite.iter().any(|r| r.is_finite()) {
+                let s_ = &mut self.series[base + c];
+                // NaN beams draw nothing; a row is kept if any beam returned.
+                s_.t.push(s.t);
+                s_.v.extend_from_slice(&finite);
+                if s_.t.len() >= BATCH {
+                    self.flush_series(base + c)?;
+                }
+            }
+            let o = sensor.origin;
+            let strips: Vec<Vec<[f32; 3]>> = sensor
+                .directions
+                .iter()
+                .zip(ranges)
+                .map(|(d, r)| {
+                    let l = if r.is_finite() { *r } else { sensor.max_range };
+                    vec![
+                        o.map(|v| v as f32),
+                        [
+                            (o[0] + l * d[0]) as f32,
+                            (o[1] + l * d[1]) as f32,
+                            (o[2] + l * d[2]) as f32,
+                        ],
+                    ]
+                })
+                .collect();
+            let colours: Vec<rerun::Color> = ranges
+                .iter()
+                .map(|r| {
+                    if r.is_finite() {
+                        rerun::Color::from_rgb(250, 80, 60)
+                    } else {
+                        rerun::Color::from_unmultiplied_rgba(200, 200, 200, 90)
+                    }
+                })
+                .collect();
+            self.rec
+                .log(
+                    format!("world/{run}/vehicle/sensors/{}", sensor.name),
+                    &rerun::LineStrips3D::new(strips).with_colors(colours),
+                )
+                .map_err(backend)?;
         }
         Ok(())
     }
@@ -267,6 +333,18 @@ impl RerunRecorder {
                 .collect();
             tabs.push(Grid::new(views).with_name(*plane).into());
         }
+        if let Some(w) = info.world.as_ref().filter(|w| !w.sensors.is_empty()) {
+            let views: Vec<ContainerLike> = w
+                .sensors
+                .iter()
+                .map(|c| {
+                    TimeSeriesView::new(c.name.as_str())
+                        .with_origin(format!("plots/sensors/{}", c.name))
+                        .into()
+                })
+                .collect();
+            tabs.push(Grid::new(views).with_name("sensors").into());
+        }
         let plots: ContainerLike = Tabs::new(tabs).into();
         let root: ContainerLike = if info.linear {
             plots
@@ -284,47 +362,6 @@ impl RerunRecorder {
     }
 }
 
-/// A body of revolution along x: elliptic nose (first 20 %), cylinder, conical tail (last
-/// 30 %) down to 15 % of the radius. Vertices in body axes (x forward, y starboard, z down).
-pub fn hull_mesh(length: f64, diameter: f64) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
-    const STATIONS: usize = 24;
-    const SIDES: usize = 16;
-    let r0 = diameter / 2.0;
-    let radius = |s: f64| -> f64 {
-        // s in [0, 1] from the tail to the nose.
-        if s > 0.8 {
-            let u = (s - 0.8) / 0.2;
-            r0 * (1.0 - u * u).max(0.0).sqrt()
-        } else if s < 0.3 {
-            r0 * (0.15 + 0.85 * s / 0.3)
-        } else {
-            r0
-        }
-    };
-    let mut vertices = Vec::new();
-    for i in 0..=STATIONS {
-        let s = i as f64 / STATIONS as f64;
-        let x = (s - 0.5) * length;
-        let r = radius(s);
-        for j in 0..SIDES {
-            let a = 2.0 * std::f64::consts::PI * j as f64 / SIDES as f64;
-            vertices.push([x as f32, (r * a.cos()) as f32, (r * a.sin()) as f32]);
-        }
-    }
-    let mut triangles = Vec::new();
-    for i in 0..STATIONS {
-        for j in 0..SIDES {
-            let a = (i * SIDES + j) as u32;
-            let b = (i * SIDES + (j + 1) % SIDES) as u32;
-            let c = a + SIDES as u32;
-            let d = b + SIDES as u32;
-            triangles.push([a, c, b]);
-            triangles.push([b, c, d]);
-        }
-    }
-    (vertices, triangles)
-}
-
 impl Recorder for RerunRecorder {
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
         self.blueprint(info)?;
@@ -333,6 +370,25 @@ impl Recorder for RerunRecorder {
             self.rec
                 .log_static("world", &rerun::ViewCoordinates::FRD())
                 .map_err(backend)?;
+        }
+        if let Some(w) = &info.world {
+            for (name, (v, t)) in &w.meshes {
+                let (path, colour) = if name == "seabed" {
+                    ("world/seabed".to_owned(), [150, 120, 80, 255])
+                } else {
+                    (format!("world/obstacles/{name}"), [120, 120, 130, 255])
+                };
+                let v: Vec<[f32; 3]> = v.iter().map(|p| p.map(|c| c as f32)).collect();
+                self.rec
+                    .log_static(
+                        path,
+                        &rerun::Mesh3D::new(v)
+                            .with_triangle_indices(t.iter().copied())
+                            .with_albedo_factor(rerun::components::AlbedoFactor::from(colour)),
+                    )
+                    .map_err(backend)?;
+            }
+            self.sensors = w.sensors.clone();
         }
         let palette: [[u8; 3]; 6] = [
             [230, 120, 30],
@@ -346,12 +402,13 @@ impl Recorder for RerunRecorder {
             let [r, g, b] = palette[i % palette.len()];
             let albedo = rerun::components::AlbedoFactor::from([r, g, b, 255]);
             if !info.linear {
-                let (v, t) = hull_mesh(info.hull.0, info.hull.1);
+                let (v, t) = &info.hull;
+                let v: Vec<[f32; 3]> = v.iter().map(|p| p.map(|c| c as f32)).collect();
                 self.rec
                     .log_static(
                         format!("world/{run}/vehicle"),
                         &rerun::Mesh3D::new(v)
-                            .with_triangle_indices(t)
+                            .with_triangle_indices(t.iter().copied())
                             .with_albedo_factor(albedo),
                     )
                     .map_err(backend)?;
@@ -359,6 +416,7 @@ impl Recorder for RerunRecorder {
             let mut slots = RunSlots {
                 name: run.clone(),
                 planes: [None, None],
+                sensors: None,
                 poses: Poses::default(),
                 trajectory: Vec::new(),
                 last_traj_t: f64::NEG_INFINITY,
@@ -404,6 +462,31 @@ impl Recorder for RerunRecorder {
                     self.series.push(Buffer::new(path, width));
                 }
             }
+            if !self.sensors.is_empty() {
+                slots.sensors = Some(self.series.len());
+                for c in &self.sensors {
+                    let path = format!("plots/sensors/{}/{run}", c.name);
+                    let n = c.directions.len();
+                    let names: Vec<String> = (0..n)
+                        .map(|k| {
+                            if n == 1 {
+                                run.clone()
+                            } else {
+                                format!("{run} beam {k}")
+                            }
+                        })
+                        .collect();
+                    self.rec
+                        .log_static(
+                            path.as_str(),
+                            &rerun::SeriesLines::new()
+                                .with_names(names)
+                                .with_colors(vec![rerun::Color::from_rgb(r, g, b); n]),
+                        )
+                        .map_err(backend)?;
+                    self.series.push(Buffer::new(path, n));
+                }
+            }
             self.runs.push(slots);
         }
         Ok(())
@@ -417,6 +500,9 @@ impl Recorder for RerunRecorder {
             if let (Some(p), Some(base)) = (p, self.runs[i].planes[pi]) {
                 self.plane(base, i == 0, s.t, p)?;
             }
+        }
+        if let (Some(base), false) = (self.runs[i].sensors, s.ranges.is_empty()) {
+            self.sensor_rays(i, base, s)?;
         }
         if let Some(v) = &s.vehicle {
             let [x, y, z, phi, theta, psi] = v.eta;
@@ -531,7 +617,7 @@ mod tests {
             let mut b = Buffer::new("x".into(), 1);
             let times: Vec<f64> = (0..=2000).map(|i| i as f64 * 0.05).collect();
             for &t in &times {
-                b.add(t, [f(t), 0.0]);
+                b.add(t, &[f(t)]);
             }
             b.release();
             for &t in &times {

@@ -35,8 +35,39 @@ impl SceneSource {
     }
 
     /// Parse and validate.
+    ///
+    /// A scene that names other files (a seabed grid in a CSV file) is an error here; parse
+    /// it with [`SceneSource::parse_with_files`].
     pub fn parse(&self) -> Result<Scene, SceneError> {
-        let raw: Scene = toml::from_str(&self.text).map_err(|e| self.toml_error(&e))?;
+        self.parse_with_files(|p| {
+            Err(std::io::Error::other(format!(
+                "{} is not loaded: this scene names another file (use parse_with_files)",
+                p.display()
+            )))
+        })
+    }
+
+    /// Parse and validate, reading the files the scene names through `read` (paths relative
+    /// to the scene file's directory). The caller decides where files come from.
+    pub fn parse_with_files(
+        &self,
+        read: impl Fn(&Path) -> std::io::Result<String>,
+    ) -> Result<Scene, SceneError> {
+        let mut raw: Scene = toml::from_str(&self.text).map_err(|e| self.toml_error(&e))?;
+        if let Some(b) = raw.world.as_mut().and_then(|w| w.seabed.as_mut())
+            && let Some(csv) = b.csv.clone()
+            && b.depths.is_empty()
+            && b.depth.is_none()
+        {
+            let path = self.path.parent().unwrap_or(Path::new("")).join(&csv);
+            let key = "world.seabed.csv";
+            let text = read(&path)
+                .map_err(|e| self.error_at(key, format!("cannot read {}: {e}", path.display())))?;
+            b.depths = parse_grid(&text).map_err(|(line, col, msg)| {
+                self.error_at(key, format!("{}:{line}:{col}: {msg}", path.display()))
+            })?;
+            b.csv = None;
+        }
         validate::validate(&raw).map_err(|(path, message)| self.error_at(&path, message))?;
         Ok(raw)
     }
@@ -65,6 +96,33 @@ impl SceneSource {
             .and_then(|s| self.text.get(s).map(|k| k.trim().to_owned()));
         SceneError::new(&self.path, &self.text, e.span(), key, message)
     }
+}
+
+/// A grid of numbers, comma separated, one row per line (blank lines and `#` comments
+/// skipped). Errors give the 1-based line and column.
+fn parse_grid(text: &str) -> Result<Vec<Vec<f64>>, (usize, usize, String)> {
+    let mut rows = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let content = line.split('#').next().unwrap_or("");
+        if content.trim().is_empty() {
+            continue;
+        }
+        let mut row = Vec::new();
+        let mut col = 1;
+        for field in content.split(',') {
+            let v = field.trim();
+            row.push(v.parse::<f64>().map_err(|_| {
+                (
+                    i + 1,
+                    col + field.len() - field.trim_start().len(),
+                    format!("expected a depth (m), got `{v}`"),
+                )
+            })?);
+            col += field.len() + 1;
+        }
+        rows.push(row);
+    }
+    Ok(rows)
 }
 
 /// From serde's "unknown field `x`, expected one of `a`, `b`" pick the nearest valid key.

@@ -33,6 +33,9 @@ pub struct Scene {
     /// Output files and rates.
     #[serde(default)]
     pub output: OutputSpec,
+    /// Seabed, obstacles and range sensors (nonlinear plant).
+    #[serde(default)]
+    pub world: Option<WorldSpec>,
 }
 
 /// Which vehicle model.
@@ -471,6 +474,135 @@ fn piecewise_linear(times: &[f64], values: &[f64], t: f64) -> f64 {
     }
     let (t0, t1) = (times[i - 1], times[i]);
     values[i - 1] + (values[i] - values[i - 1]) * (t - t0) / (t1 - t0)
+}
+
+/// What a collision does to the run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CollisionAction {
+    /// Recorded as an event; the run goes on.
+    #[default]
+    Record,
+    /// Recorded, and the run stops there (a failed run, exit code 1).
+    Stop,
+}
+
+/// The world around the vehicle: everything in NED (x north, y east, z down, m).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WorldSpec {
+    /// `record` (default) or `stop`.
+    #[serde(default)]
+    pub on_collision: CollisionAction,
+    /// The seabed: flat, or a depth grid.
+    pub seabed: Option<SeabedSpec>,
+    /// Obstacles.
+    #[serde(default, rename = "obstacle")]
+    pub obstacles: Vec<ObstacleSpec>,
+    /// Range sensors on the vehicle.
+    #[serde(default, rename = "sensor")]
+    pub sensors: Vec<SensorSpec>,
+}
+
+/// The seabed: `depth` for a flat one, or a grid of depths.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeabedSpec {
+    /// Flat seabed at this depth (m, down positive).
+    pub depth: Option<f64>,
+    /// Depth grid (m): `depths[i][j]` at north `x0 + i dx`, east `y0 + j dy`.
+    #[serde(default)]
+    pub depths: Vec<Vec<f64>>,
+    /// The grid from a CSV file of depths (rows north, columns east, no header), relative to
+    /// the scene file.
+    pub csv: Option<PathBuf>,
+    /// North of the grid's first row (m).
+    #[serde(default)]
+    pub x0: f64,
+    /// East of the grid's first column (m).
+    #[serde(default)]
+    pub y0: f64,
+    /// Row spacing, north (m).
+    pub dx: Option<f64>,
+    /// Column spacing, east (m).
+    pub dy: Option<f64>,
+    /// Each grid cell split into `subdivide` x `subdivide` cells by bilinear interpolation
+    /// before it is triangulated (1: the grid as given).
+    #[serde(default = "default_subdivide")]
+    pub subdivide: usize,
+}
+
+fn default_subdivide() -> usize {
+    1
+}
+
+/// Obstacle shapes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ObstacleShape {
+    /// `half_extents = [a, b, c]` along its x, y, z.
+    Box,
+    /// `radius`.
+    Sphere,
+    /// `radius`, `half_height` along its z axis.
+    Cylinder,
+    /// `radius`, `half_height` of the segment along its z axis.
+    Capsule,
+}
+
+/// One obstacle with its pose in NED.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct ObstacleSpec {
+    /// Name, reported in collision events.
+    pub name: String,
+    pub shape: ObstacleShape,
+    /// Centre in NED (m).
+    pub position: [f64; 3],
+    /// Attitude `[roll, pitch, yaw]` (deg, zyx as the vehicle's).
+    #[serde(default)]
+    pub attitude_deg: [f64; 3],
+    pub half_extents: Option<[f64; 3]>,
+    pub radius: Option<f64>,
+    pub half_height: Option<f64>,
+}
+
+/// Range sensor kinds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SensorKind {
+    /// One ray, down by default.
+    Altimeter,
+    /// A horizontal fan of `beams` rays over `fov_deg`, forward by default.
+    Sonar,
+}
+
+/// A range sensor: rays from a mounting pose on the body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct SensorSpec {
+    pub name: String,
+    pub kind: SensorKind,
+    /// Mounting position in the body frame (m).
+    #[serde(default)]
+    pub position: [f64; 3],
+    /// Mounting attitude `[roll, pitch, yaw]` (deg) of the sensor frame, whose x axis is the
+    /// boresight; default: pitch -90 (down) for an altimeter, 0 (forward) for a sonar.
+    pub attitude_deg: Option<[f64; 3]>,
+    /// Maximum range (m).
+    pub max_range: f64,
+    /// Update rate (Hz); default 10.
+    pub rate: Option<f64>,
+    /// Standard deviation of the range noise (m), Gaussian, seeded.
+    #[serde(default)]
+    pub noise_std: f64,
+    #[serde(default)]
+    pub seed: u64,
+    /// Sonar: number of beams (default 5) and the fan's width (deg, default 60).
+    pub beams: Option<usize>,
+    pub fov_deg: Option<f64>,
 }
 
 fn default_log_rate() -> f64 {

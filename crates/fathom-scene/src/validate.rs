@@ -1,8 +1,8 @@
 //! Range and consistency checks; each failure names its key path.
 
 use crate::{
-    ControllerKind, ControllerSpec, CurrentKind, CurrentSpec, Plane, PlantKind, Reference,
-    ReferenceKind, Scene,
+    ControllerKind, ControllerSpec, CurrentKind, CurrentSpec, ObstacleShape, Plane, PlantKind,
+    Reference, ReferenceKind, Scene, WorldSpec,
 };
 
 type Check = Result<(), (String, String)>;
@@ -148,6 +148,15 @@ pub(crate) fn validate(s: &Scene) -> Check {
     }
     if let Some(c) = env.current {
         current(&c)?;
+    }
+    if let Some(w) = &s.world {
+        if s.plant.kind == PlantKind::Linear {
+            return Err((
+                "world".into(),
+                "a world needs the nonlinear plant (a linear plane model has no pose)".into(),
+            ));
+        }
+        world(w)?;
     }
     positive(
         "output.log_rate",
@@ -362,6 +371,164 @@ fn current(c: &CurrentSpec) -> Check {
                 "the correlation time (s)",
             )?;
         }
+    }
+    Ok(())
+}
+
+fn world(w: &WorldSpec) -> Check {
+    if let Some(b) = &w.seabed {
+        let key = "world.seabed";
+        let given = [b.depth.is_some(), !b.depths.is_empty(), b.csv.is_some()];
+        if given.iter().filter(|g| **g).count() != 1 {
+            return Err((
+                key.into(),
+                "give one of `depth` (flat), `depths` (a grid) or `csv` (a grid file)".into(),
+            ));
+        }
+        if let Some(d) = b.depth
+            && !d.is_finite()
+        {
+            return Err((format!("{key}.depth"), format!("must be finite, got {d}")));
+        }
+        if b.depth.is_none() {
+            for (name, v) in [("dx", b.dx), ("dy", b.dy)] {
+                match v {
+                    Some(v) => positive(&format!("{key}.{name}"), v, "the grid spacing (m)")?,
+                    None => {
+                        return Err((
+                            key.into(),
+                            format!("a depth grid needs its spacing `{name}` (m)"),
+                        ));
+                    }
+                }
+            }
+            if !(b.x0.is_finite() && b.y0.is_finite()) {
+                return Err((format!("{key}.x0"), "x0 and y0 must be finite".into()));
+            }
+            if !(1..=64).contains(&b.subdivide) {
+                return Err((
+                    format!("{key}.subdivide"),
+                    format!("must be in 1..=64, got {}", b.subdivide),
+                ));
+            }
+            if !b.depths.is_empty() {
+                grid(&format!("{key}.depths"), &b.depths)?;
+            }
+        }
+    }
+    let mut names = std::collections::BTreeSet::new();
+    for (i, o) in w.obstacles.iter().enumerate() {
+        let key = format!("world.obstacle[{i}]");
+        if !names.insert(o.name.as_str()) {
+            return Err((format!("{key}.name"), format!("`{}` is used twice", o.name)));
+        }
+        if !(o
+            .position
+            .iter()
+            .chain(&o.attitude_deg)
+            .all(|v| v.is_finite()))
+        {
+            return Err((format!("{key}.position"), "must be finite".into()));
+        }
+        let need = |name: &str, v: Option<f64>| -> Check {
+            match v {
+                Some(v) => positive(&format!("{key}.{name}"), v, name),
+                None => Err((
+                    format!("{key}.shape"),
+                    format!("this shape needs `{name}` (m)"),
+                )),
+            }
+        };
+        match o.shape {
+            ObstacleShape::Box => match o.half_extents {
+                Some(h) => {
+                    for v in h {
+                        positive(&format!("{key}.half_extents"), v, "each half extent")?;
+                    }
+                }
+                None => {
+                    return Err((
+                        format!("{key}.shape"),
+                        "a box needs `half_extents = [a, b, c]` (m)".into(),
+                    ));
+                }
+            },
+            ObstacleShape::Sphere => need("radius", o.radius)?,
+            ObstacleShape::Cylinder | ObstacleShape::Capsule => {
+                need("radius", o.radius)?;
+                need("half_height", o.half_height)?;
+            }
+        }
+    }
+    let mut names = std::collections::BTreeSet::new();
+    for (i, c) in w.sensors.iter().enumerate() {
+        let key = format!("world.sensor[{i}]");
+        if !names.insert(c.name.as_str()) {
+            return Err((format!("{key}.name"), format!("`{}` is used twice", c.name)));
+        }
+        positive(
+            &format!("{key}.max_range"),
+            c.max_range,
+            "the maximum range (m)",
+        )?;
+        if let Some(r) = c.rate {
+            positive(&format!("{key}.rate"), r, "the update rate (Hz)")?;
+        }
+        if !(c.noise_std.is_finite() && c.noise_std >= 0.0) {
+            return Err((
+                format!("{key}.noise_std"),
+                format!("must be >= 0 m, got {}", c.noise_std),
+            ));
+        }
+        if let Some(b) = c.beams
+            && !(1..=64).contains(&b)
+        {
+            return Err((
+                format!("{key}.beams"),
+                format!("must be in 1..=64, got {b}"),
+            ));
+        }
+        if let Some(f) = c.fov_deg
+            && !(f > 0.0 && f <= 360.0)
+        {
+            return Err((
+                format!("{key}.fov_deg"),
+                format!("must be in (0, 360], got {f}"),
+            ));
+        }
+        if !c
+            .position
+            .iter()
+            .chain(c.attitude_deg.iter().flatten())
+            .all(|v| v.is_finite())
+        {
+            return Err((format!("{key}.position"), "must be finite".into()));
+        }
+    }
+    Ok(())
+}
+
+/// A rectangular grid of finite numbers, at least 2 x 2.
+fn grid(key: &str, g: &[Vec<f64>]) -> Check {
+    let cols = g.first().map_or(0, Vec::len);
+    if g.len() < 2 || cols < 2 {
+        return Err((
+            key.into(),
+            format!("needs at least 2 x 2 depths, got {} x {cols}", g.len()),
+        ));
+    }
+    if let Some(i) = g.iter().position(|row| row.len() != cols) {
+        return Err((
+            key.into(),
+            format!(
+                "row {} has {} depths, the first has {cols}",
+                i + 1,
+                g[i].len()
+            ),
+        ));
+    }
+    if g.iter().flatten().any(|v| !v.is_finite()) {
+        return Err((key.into(), "every depth must be finite".into()));
     }
     Ok(())
 }

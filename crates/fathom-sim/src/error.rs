@@ -46,6 +46,23 @@ pub enum SimError {
         #[source]
         source: ControlError,
     },
+    /// The vehicle hit something and the scene says a collision ends the run.
+    #[error(
+        "the run `{run}` collided with `{object}` at t = {t_secs:.3} s (contact at N {:.2}, E {:.2}, D {:.2} m, penetration {penetration:.3} m)",
+        point[0], point[1], point[2]
+    )]
+    Collision {
+        /// The controller set.
+        run: String,
+        /// Time (s).
+        t_secs: f64,
+        /// What it hit.
+        object: String,
+        /// Contact point, NED (m).
+        point: [f64; 3],
+        /// Penetration (m).
+        penetration: f64,
+    },
     /// A recorder failed.
     #[error("recording failed")]
     Record(#[from] RecordError),

@@ -8,10 +8,12 @@
 
 pub mod environment;
 mod error;
+pub mod hull;
 pub mod metrics;
 pub mod recorder;
 pub mod runner;
 pub mod scenario;
+pub mod world;
 
 pub use error::SimError;
 pub use metrics::{PlaneMetrics, RunMetrics};

@@ -47,6 +47,8 @@ pub struct RunMetrics {
     pub diving: Option<PlaneMetrics>,
     /// Simulated time (s): shorter than the scene's if the run stopped early.
     pub simulated_secs: f64,
+    /// Contacts with the seabed or obstacles, in time order (each when it began).
+    pub collisions: Vec<crate::world::Contact>,
 }
 
 #[derive(Debug, Clone)]

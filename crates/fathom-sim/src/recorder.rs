@@ -39,7 +39,7 @@ pub struct VehicleSample {
 }
 
 /// Everything logged at one instant of one run.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Sample {
     /// Time (s).
     pub t: f64,
@@ -51,6 +51,8 @@ pub struct Sample {
     pub diving: Option<PlaneSample>,
     /// The vehicle (nonlinear plant only).
     pub vehicle: Option<VehicleSample>,
+    /// The latest range of every sensor ray, sensors in scene order (m; NaN: no return).
+    pub ranges: Vec<f64>,
 }
 
 /// What a recorder is told before the first sample.
@@ -60,8 +62,10 @@ pub struct RunInfo {
     pub scene: String,
     /// Vehicle name (`nps-auv2`, `remus100`).
     pub vehicle: &'static str,
-    /// Hull length and diameter (m), for the 3D view.
-    pub hull: (f64, f64),
+    /// The hull as a triangle mesh in body axes: the parry shape used for contacts.
+    pub hull: crate::world::Mesh,
+    /// The world's static geometry and sensors, when the scene has a world.
+    pub world: Option<crate::world::WorldGeometry>,
     /// The controller sets, in order.
     pub runs: Vec<String>,
     /// Which planes are logged.
@@ -127,7 +131,7 @@ impl Recorder for MemoryRecorder {
         Ok(())
     }
     fn record(&mut self, run: &str, sample: &Sample) -> Result<(), RecordError> {
-        self.samples.push((run.to_owned(), *sample));
+        self.samples.push((run.to_owned(), sample.clone()));
         Ok(())
     }
     fn event(&mut self, run: &str, t: f64, message: &str) -> Result<(), RecordError> {
@@ -144,13 +148,15 @@ const PLANE_COLUMNS: [&str; 12] = [
 ];
 
 /// CSV of the logged signals: one row per sample, a `controller` column, then per plane
-/// `<plane>_<state>` ... and the vehicle's pose. Angles in rad, SI units; empty where a
+/// `<plane>_<state>` ..., the vehicle's pose, and the range of each sensor ray
+/// (`range_<sensor>` or `range_<sensor>_<beam>`). Angles in rad, SI units; empty where a
 /// value does not exist (no sigma for PID).
 pub struct CsvRecorder<W: Write> {
     out: W,
     steering: bool,
     diving: bool,
     vehicle: bool,
+    rays: usize,
 }
 
 impl<W: Write> CsvRecorder<W> {
@@ -161,6 +167,7 @@ impl<W: Write> CsvRecorder<W> {
             steering: false,
             diving: false,
             vehicle: false,
+            rays: 0,
         }
     }
 
@@ -242,6 +249,17 @@ impl<W: Write> Recorder for CsvRecorder<W> {
                 cols.push(format!("vehicle_{c}"));
             }
         }
+        self.rays = 0;
+        for sensor in info.world.iter().flat_map(|w| &w.sensors) {
+            for k in 0..sensor.directions.len() {
+                cols.push(if sensor.directions.len() == 1 {
+                    format!("range_{}", sensor.name)
+                } else {
+                    format!("range_{}_{k}", sensor.name)
+                });
+                self.rays += 1;
+            }
+        }
         writeln!(self.out, "{}", cols.join(",")).map_err(Self::io)
     }
 
@@ -279,6 +297,9 @@ impl<W: Write> Recorder for CsvRecorder<W> {
                 }
                 None => row.extend(std::iter::repeat_n(String::new(), 20)),
             }
+        }
+        for k in 0..self.rays {
+            row.push(s.ranges.get(k).map_or(String::new(), |v| fmt_value(*v)));
         }
         writeln!(self.out, "{}", row.join(",")).map_err(Self::io)
     }

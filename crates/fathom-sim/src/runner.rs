@@ -8,7 +8,9 @@ use fathom_control::{
 };
 use fathom_model::linearize::Trimmable;
 use fathom_model::{Current, Dopri5, Integrator, ModelError, Rk4, StateVector};
-use fathom_scene::{ControllerKind, ControllerSpec, IntegratorKind, Plane, PlantKind, Reference};
+use fathom_scene::{
+    CollisionAction, ControllerKind, ControllerSpec, IntegratorKind, Plane, PlantKind, Reference,
+};
 use nalgebra::{RowVector3, Vector3};
 
 use crate::SimError;
@@ -16,6 +18,7 @@ use crate::environment::CurrentProcess;
 use crate::metrics::{PlaneAccumulator, RunMetrics};
 use crate::recorder::{PlaneSample, Recorder, RunInfo, Sample, VehicleSample};
 use crate::scenario::{AnyVehicle, Scenario};
+use crate::world::World;
 
 /// What a run of a scenario gives: per controller set its metrics, and the failures.
 #[derive(Debug)]
@@ -362,14 +365,23 @@ pub fn run(
             Plane::Diving => c.diving.is_some(),
         })
     };
-    let (name, hull) = match &sc.vehicle {
-        AnyVehicle::NpsAuv2(v) => ("nps-auv2", (v.params().length, v.params().hull_width)),
-        AnyVehicle::Remus100(v) => ("remus100", (v.params().length, v.params().diameter)),
+    let name = match &sc.vehicle {
+        AnyVehicle::NpsAuv2(_) => "nps-auv2",
+        AnyVehicle::Remus100(_) => "remus100",
+    };
+    let hull_shape = sc.hull.shape();
+    let (v, t) = hull_shape.to_trimesh();
+    let hull = (v.iter().map(|p| [p.x, p.y, p.z]).collect(), t);
+    // Built once here for its geometry; each run builds its own (contact and sensor state).
+    let world = match (&scene.world, linear) {
+        (Some(w), false) => Some(World::new(w, hull_shape.clone())?.geometry().clone()),
+        _ => None,
     };
     let info = RunInfo {
         scene: scene.name.clone(),
         vehicle: name,
         hull,
+        world,
         runs: scene.controllers.iter().map(|c| c.name.clone()).collect(),
         steering: planes_used(Plane::Steering),
         diving: planes_used(Plane::Diving),
@@ -542,6 +554,18 @@ fn run_set<V: Trimmable>(
         })
     };
 
+    // The world, moved to the initial pose.
+    let mut world = match (&scene.world, plant.vehicle()) {
+        (Some(w), Some(v)) => {
+            let mut world = World::new(w, sc.hull.shape())?;
+            world.set_pose(&v.eta);
+            world.scan(0.0);
+            Some(world)
+        }
+        _ => None,
+    };
+    let mut collisions = Vec::new();
+
     // The plane loops.
     let mut loops: Vec<PlaneLoop> = Vec::new();
     for (plane, spec, pname) in [
@@ -661,6 +685,9 @@ fn run_set<V: Trimmable>(
                 steering: None,
                 diving: None,
                 vehicle: plant.vehicle(),
+                ranges: world
+                    .as_ref()
+                    .map_or_else(Vec::new, |w| w.ranges().to_vec()),
             };
             for l in &loops {
                 let x = plant.plane_state(l.plane);
@@ -719,11 +746,52 @@ fn run_set<V: Trimmable>(
                 steering: None,
                 diving: None,
                 vehicle: plant.vehicle(),
+                ranges: Vec::new(),
             };
             for r in recorders.iter_mut() {
                 r.record(&set.name, &sample)?;
             }
             break;
+        }
+        // The world follows the integrated pose: contacts, then the sensors.
+        if let (Some(w), Some(v)) = (world.as_mut(), plant.vehicle()) {
+            let t = k as f64 * h;
+            w.set_pose(&v.eta);
+            for c in w.contacts(t) {
+                let message = format!(
+                    "contact with `{}` at N {:.2}, E {:.2}, D {:.2} m, penetration {:.3} m",
+                    c.object, c.point[0], c.point[1], c.point[2], c.penetration
+                );
+                for r in recorders.iter_mut() {
+                    r.event(&set.name, t, &message)?;
+                }
+                if w.on_collision == CollisionAction::Stop && failure.is_none() {
+                    failure = Some(SimError::Collision {
+                        run: set.name.clone(),
+                        t_secs: t,
+                        object: c.object.clone(),
+                        point: c.point,
+                        penetration: c.penetration,
+                    });
+                }
+                collisions.push(c);
+            }
+            w.scan(t);
+            if failure.is_some() {
+                // Record the pose where it hit, then stop.
+                let sample = Sample {
+                    t,
+                    step: k,
+                    steering: None,
+                    diving: None,
+                    vehicle: plant.vehicle(),
+                    ranges: w.ranges().to_vec(),
+                };
+                for r in recorders.iter_mut() {
+                    r.record(&set.name, &sample)?;
+                }
+                break;
+            }
         }
     }
     progress(k);
@@ -733,6 +801,7 @@ fn run_set<V: Trimmable>(
         steering: None,
         diving: None,
         simulated_secs: t_end,
+        collisions,
     };
     for l in &loops {
         let m = Some(l.acc.finish(t_end));

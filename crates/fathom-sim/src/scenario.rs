@@ -19,6 +19,7 @@ use serde::Serialize;
 use serde::de::DeserializeOwned;
 
 use crate::SimError;
+use crate::hull::{HullCheck, HullProfile};
 
 /// The vehicle of a scenario.
 #[derive(Debug, Clone)]
@@ -46,6 +47,8 @@ pub struct Scenario {
     pub truth: Option<Plant>,
     /// The perturbation factors applied, by parameter name (for the report).
     pub perturbation: BTreeMap<String, f64>,
+    /// The hull outline (of the nominal vehicle's dimensions).
+    pub hull: HullProfile,
 }
 
 fn scene_err(key: &str, message: impl Into<String>) -> SimError {
@@ -302,14 +305,56 @@ impl Scenario {
                 None => nominal,
             })
         };
+        let hull = match &vehicle {
+            AnyVehicle::NpsAuv2(v) => {
+                HullProfile::nps_auv2(v.params().length, v.params().hull_width)
+            }
+            AnyVehicle::Remus100(v) => {
+                HullProfile::myring_remus(v.params().length, v.params().diameter)
+            }
+        };
         Ok(Self {
             scene: scene.clone(),
             vehicle,
+            hull,
             n_trim_rpm: n_trim,
             steering,
             diving,
             truth,
             perturbation,
         })
+    }
+}
+
+impl AnyVehicle {
+    /// The hull of `profile` compared with this vehicle's mass, buoyancy and inertia.
+    pub fn hull_check(&self, profile: &HullProfile) -> HullCheck {
+        let shape = profile.shape();
+        match self {
+            AnyVehicle::NpsAuv2(v) => {
+                let p = v.params();
+                HullCheck::new(
+                    &shape,
+                    p.rho,
+                    p.g,
+                    p.mass(),
+                    p.buoyancy,
+                    [p.i_x, p.i_y, p.i_z],
+                )
+            }
+            AnyVehicle::Remus100(v) => {
+                let p = v.params();
+                let m = p.mass();
+                let i = p.i_g();
+                HullCheck::new(
+                    &shape,
+                    p.rho,
+                    v.weight() / m,
+                    m,
+                    v.weight(),
+                    [i[(0, 0)], i[(1, 1)], i[(2, 2)]],
+                )
+            }
+        }
     }
 }

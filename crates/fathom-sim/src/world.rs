@@ -1,0 +1,664 @@
+//! The rapier3d/parry3d world: the seabed, obstacles, the vehicle's kinematic body, contacts
+//! and range sensors.
+//!
+//! # Frames
+//! The rapier world frame *is* the NED earth frame: x north, y east, z down (a right-handed
+//! frame, so no axis is flipped). Poses go from `eta = [x y z phi theta psi]` to rapier in
+//! [`ned_pose`] and nowhere else. Two shapes are defined by parry in its own conventions and
+//! turned once, when they are built:
+//! - the heightfield, whose heights are along its local +y and whose grid spans its local
+//!   x (columns) and z (rows): rotated by -90 deg about x, local x -> north, local z -> east,
+//!   local +y -> up (-z), so a height is minus a depth (see [`seabed_grid`]);
+//! - the cylinder, whose axis is its local y: rotated by +90 deg about x so that its axis is
+//!   the obstacle's z, as the scene says.
+//!
+//! # Per step
+//! The Fossen integrator owns the motion. [`World::set_pose`] moves the vehicle's kinematic
+//! rapier body to the integrated pose; [`World::contacts`] first compares the hull's bounding
+//! sphere with each object's bounds (the seabed's shallowest depth under the vehicle, the
+//! obstacles' boxes) and runs parry's narrow phase only on what could touch; the sensors
+//! cast rays through rapier's query pipeline at their own rates.
+
+use fathom_scene::{CollisionAction, ObstacleShape, SensorKind, SensorSpec, WorldSpec};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::glamx::{DQuat, EulerRot};
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::{self, Ray};
+use parry3d_f64::shape::{
+    Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, HalfSpace, HeightField,
+};
+use parry3d_f64::utils::Array2;
+use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::SeedableRng;
+use rapier3d_f64::prelude::{
+    BroadPhaseBvh, ColliderBuilder, ColliderHandle, ColliderSet, CollisionPipeline, IslandManager,
+    NarrowPhase, QueryFilter, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SharedShape,
+};
+
+use crate::SimError;
+use crate::environment::standard_normal;
+
+/// `eta = [x y z phi theta psi]` (NED, rad) as a rapier/parry pose: translation `[x y z]`,
+/// rotation `R_zyx(phi, theta, psi) = R_z(psi) R_y(theta) R_x(phi)` ([Fossen2021] Eq. 2.18).
+pub fn ned_pose(eta: &[f64; 6]) -> Pose {
+    Pose::from_parts(
+        Vector::new(eta[0], eta[1], eta[2]),
+        DQuat::from_euler(EulerRot::ZYX, eta[5], eta[4], eta[3]),
+    )
+}
+
+/// A triangle mesh (vertices in NED or body axes, m).
+pub type Mesh = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+
+/// What a world object is, for the cheap pre-checks and the reports.
+#[derive(Debug, Clone)]
+enum Bound {
+    /// Flat seabed at this depth.
+    Flat(f64),
+    /// Seabed grid: the depths (rows north, columns east) and where they are.
+    Grid(Grid),
+    /// An obstacle inside this box.
+    Box(Aabb),
+}
+
+/// A depth grid in NED: `depths[i][j]` at north `x0 + i dx`, east `y0 + j dy`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// North of the first row (m).
+    pub x0: f64,
+    /// East of the first column (m).
+    pub y0: f64,
+    /// Row spacing (m).
+    pub dx: f64,
+    /// Column spacing (m).
+    pub dy: f64,
+    /// Depths (m, down positive).
+    pub depths: Vec<Vec<f64>>,
+}
+
+impl Grid {
+    /// The depth by bilinear interpolation at (north, east), clamped to the grid.
+    pub fn bilinear(&self, x: f64, y: f64) -> f64 {
+        let (ni, nj) = (self.depths.len(), self.depths[0].len());
+        let fi = ((x - self.x0) / self.dx).clamp(0.0, (ni - 1) as f64);
+        let fj = ((y - self.y0) / self.dy).clamp(0.0, (nj - 1) as f64);
+        let (i, j) = ((fi as usize).min(ni - 2), (fj as usize).min(nj - 2));
+        let (s, t) = (fi - i as f64, fj - j as f64);
+        let d = &self.depths;
+        (1.0 - s) * (1.0 - t) * d[i][j]
+            + s * (1.0 - t) * d[i + 1][j]
+            + (1.0 - s) * t * d[i][j + 1]
+            + s * t * d[i + 1][j + 1]
+    }
+
+    /// The grid with each cell split into `k` x `k` cells, the new nodes on the bilinear
+    /// surface.
+    pub fn subdivided(&self, k: usize) -> Grid {
+        if k <= 1 {
+            return self.clone();
+        }
+        let (ni, nj) = (self.depths.len(), self.depths[0].len());
+        let (dx, dy) = (self.dx / k as f64, self.dy / k as f64);
+        let depths = (0..=(ni - 1) * k)
+            .map(|i| {
+                (0..=(nj - 1) * k)
+                    .map(|j| self.bilinear(self.x0 + i as f64 * dx, self.y0 + j as f64 * dy))
+                    .collect()
+            })
+            .collect();
+        Grid {
+            x0: self.x0,
+            y0: self.y0,
+            dx,
+            dy,
+            depths,
+        }
+    }
+
+    /// The shallowest depth over the cells that the square `[x - r, x + r] x [y - r, y + r]`
+    /// touches (`+inf` outside the grid).
+    fn shallowest_under(&self, x: f64, y: f64, r: f64) -> f64 {
+        let (ni, nj) = (self.depths.len(), self.depths[0].len());
+        let lo_i = ((x - r - self.x0) / self.dx).floor();
+        let hi_i = ((x + r - self.x0) / self.dx).ceil();
+        let lo_j = ((y - r - self.y0) / self.dy).floor();
+        let hi_j = ((y + r - self.y0) / self.dy).ceil();
+        if hi_i < 0.0 || hi_j < 0.0 || lo_i > (ni - 1) as f64 || lo_j > (nj - 1) as f64 {
+            return f64::INFINITY;
+        }
+        let clamp_i = |v: f64| (v.max(0.0) as usize).min(ni - 1);
+        let clamp_j = |v: f64| (v.max(0.0) as usize).min(nj - 1);
+        let mut m = f64::INFINITY;
+        for row in &self.depths[clamp_i(lo_i)..=clamp_i(hi_i)] {
+            for d in &row[clamp_j(lo_j)..=clamp_j(hi_j)] {
+                m = m.min(*d);
+            }
+        }
+        m
+    }
+}
+
+/// The heightfield of a depth grid and its pose in NED (see the module's frames).
+///
+/// parry's `heights_zx[(i, j)]` has rows along its local z (east, our columns) and columns
+/// along its local x (north, our rows), stored column-major: the data is our rows, in order,
+/// negated.
+pub fn seabed_grid(g: &Grid) -> (HeightField, Pose) {
+    let (ni, nj) = (g.depths.len(), g.depths[0].len());
+    let data: Vec<f64> = g.depths.iter().flatten().map(|d| -d).collect();
+    let heights = Array2::new(nj, ni, data);
+    let (sx, sy) = ((ni - 1) as f64 * g.dx, (nj - 1) as f64 * g.dy);
+    let field = HeightField::new(heights, Vector::new(sx, 1.0, sy));
+    let pose = Pose::from_parts(
+        Vector::new(g.x0 + sx / 2.0, g.y0 + sy / 2.0, 0.0),
+        DQuat::from_rotation_x(-std::f64::consts::FRAC_PI_2),
+    );
+    (field, pose)
+}
+
+struct Object {
+    name: String,
+    bound: Bound,
+    collider: ColliderHandle,
+    touching: bool,
+}
+
+/// A contact that began: the vehicle touched `object`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Contact {
+    /// Time (s).
+    pub t: f64,
+    /// The object's name (`seabed` for the seabed).
+    pub object: String,
+    /// The contact point on the object, NED (m).
+    pub point: [f64; 3],
+    /// Penetration depth (m, >= 0).
+    pub penetration: f64,
+}
+
+/// One range sensor's rays and state.
+struct Sensor {
+    /// Origin in the body frame (m).
+    origin: Vector,
+    /// Unit ray directions in the body frame.
+    directions: Vec<Vector>,
+    max_range: f64,
+    period: f64,
+    next: f64,
+    noise_std: f64,
+    rng: ChaCha8Rng,
+}
+
+/// Where a sensor's rays start and point, in the body frame, for drawing them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensorGeometry {
+    /// Name.
+    pub name: String,
+    /// Origin (m, body).
+    pub origin: [f64; 3],
+    /// Unit directions (body).
+    pub directions: Vec<[f64; 3]>,
+    /// Maximum range (m).
+    pub max_range: f64,
+}
+
+/// The static geometry for a recording: seabed and obstacle meshes (NED) and the sensors.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct WorldGeometry {
+    /// Named meshes in NED: `seabed` and each obstacle.
+    pub meshes: Vec<(String, Mesh)>,
+    /// The range sensors.
+    pub sensors: Vec<SensorGeometry>,
+}
+
+/// The world of a run.
+pub struct World {
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    vehicle: RigidBodyHandle,
+    hull: ConvexPolyhedron,
+    /// Radius of the hull's bounding sphere about the body origin (m).
+    hull_radius: f64,
+    pose: Pose,
+    objects: Vec<Object>,
+    sensors: Vec<Sensor>,
+    /// The latest reading of every ray, in sensor order (m; NaN: no return).
+    ranges: Vec<f64>,
+    /// What a collision does.
+    pub on_collision: CollisionAction,
+    geometry: WorldGeometry,
+}
+
+fn world_err(key: String, message: impl Into<String>) -> SimError {
+    SimError::Scene {
+        key,
+        message: message.into(),
+    }
+}
+
+fn mesh_of(vertices: &[Vector], triangles: &[[u32; 3]], pose: &Pose) -> Mesh {
+    (
+        vertices
+            .iter()
+            .map(|v| {
+                let p = pose.transform_point(*v);
+                [p.x, p.y, p.z]
+            })
+            .collect(),
+        triangles.to_vec(),
+    )
+}
+
+/// Unit directions of a sensor in the body frame.
+fn sensor_directions(s: &SensorSpec) -> Vec<Vector> {
+    let [roll, pitch, yaw] = s.attitude_deg.unwrap_or(match s.kind {
+        SensorKind::Altimeter => [0.0, -90.0, 0.0],
+        SensorKind::Sonar => [0.0, 0.0, 0.0],
+    });
+    let mount = DQuat::from_euler(
+        EulerRot::ZYX,
+        yaw.to_radians(),
+        pitch.to_radians(),
+        roll.to_radians(),
+    );
+    let fan: Vec<f64> = match s.kind {
+        SensorKind::Altimeter => vec![0.0],
+        SensorKind::Sonar => {
+            let n = s.beams.unwrap_or(5);
+            let fov = s.fov_deg.unwrap_or(60.0).to_radians();
+            if n == 1 {
+                vec![0.0]
+            } else {
+                (0..n)
+                    .map(|k| -fov / 2.0 + fov * k as f64 / (n - 1) as f64)
+                    .collect()
+            }
+        }
+    };
+    fan.into_iter()
+        .map(|a| mount * Vector::new(a.cos(), a.sin(), 0.0))
+        .collect()
+}
+
+impl World {
+    /// Build the world of `spec` around a vehicle of `hull`.
+    pub fn new(spec: &WorldSpec, hull: ConvexPolyhedron) -> Result<Self, SimError> {
+        let mut bodies = RigidBodySet::new();
+        let mut colliders = ColliderSet::new();
+        let mut objects = Vec::new();
+        let mut geometry = WorldGeometry::default();
+        let ground = bodies.insert(RigidBodyBuilder::fixed());
+        let mut add = |name: &str,
+                       shape: SharedShape,
+                       pose: Pose,
+                       bound: Bound,
+                       colliders: &mut ColliderSet,
+                       bodies: &mut RigidBodySet| {
+            let collider = colliders.insert_with_parent(
+                ColliderBuilder::new(shape).position(pose),
+                ground,
+                bodies,
+            );
+            objects.push(Object {
+                name: name.to_owned(),
+                bound,
+                collider,
+                touching: false,
+            });
+        };
+        if let Some(b) = &spec.seabed {
+            if let Some(depth) = b.depth {
+                // Outward normal up (-z), through the point at the seabed depth.
+                let pose = Pose::from_translation(Vector::new(0.0, 0.0, depth));
+                add(
+                    "seabed",
+                    SharedShape::new(HalfSpace::new(Vector::new(0.0, 0.0, -1.0))),
+                    pose,
+                    Bound::Flat(depth),
+                    &mut colliders,
+                    &mut bodies,
+                );
+                // Drawn as a 2 km square around the origin.
+                let h = 1000.0;
+                geometry.meshes.push((
+                    "seabed".into(),
+                    (
+                        vec![
+                            [-h, -h, depth],
+                            [h, -h, depth],
+                            [h, h, depth],
+                            [-h, h, depth],
+                        ],
+                        vec![[0, 1, 2], [0, 2, 3]],
+                    ),
+                ));
+            } else {
+                let dx =
+                    b.dx.ok_or_else(|| world_err("world.seabed.dx".into(), "missing"))?;
+                let dy =
+                    b.dy.ok_or_else(|| world_err("world.seabed.dy".into(), "missing"))?;
+                let grid = Grid {
+                    x0: b.x0,
+                    y0: b.y0,
+                    dx,
+                    dy,
+                    depths: b.depths.clone(),
+                }
+                .subdivided(b.subdivide);
+                let (field, pose) = seabed_grid(&grid);
+                let (v, t) = field.to_trimesh();
+                geometry
+                    .meshes
+                    .push(("seabed".into(), mesh_of(&v, &t, &pose)));
+                add(
+                    "seabed",
+                    SharedShape::new(field),
+                    pose,
+                    Bound::Grid(grid),
+                    &mut colliders,
+                    &mut bodies,
+                );
+            }
+        }
+        for (i, o) in spec.obstacles.iter().enumerate() {
+            let [roll, pitch, yaw] = o.attitude_deg.map(f64::to_radians);
+            let pose = ned_pose(&[
+                o.position[0],
+                o.position[1],
+                o.position[2],
+                roll,
+                pitch,
+                yaw,
+            ]);
+            let missing = |k: &str| world_err(format!("world.obstacle[{i}].{k}"), "missing");
+            let (shape, local, mesh): (SharedShape, Pose, Mesh) = match o.shape {
+                ObstacleShape::Box => {
+                    let h = o.half_extents.ok_or_else(|| missing("half_extents"))?;
+                    let s = Cuboid::new(Vector::new(h[0], h[1], h[2]));
+                    let (v, t) = s.to_trimesh();
+                    (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, &pose))
+                }
+                ObstacleShape::Sphere => {
+                    let s = Ball::new(o.radius.ok_or_else(|| missing("radius"))?);
+                    let (v, t) = s.to_trimesh(16, 32);
+                    (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, &pose))
+                }
+                ObstacleShape::Cylinder => {
+                    let s = Cylinder::new(
+                        o.half_height.ok_or_else(|| missing("half_height"))?,
+                        o.radius.ok_or_else(|| missing("radius"))?,
+                    );
+                    // parry's cylinder axis is its local y; the scene's is z.
+                    let local =
+                        Pose::from_rotation(DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2));
+                    let (v, t) = s.to_trimesh(32);
+                    (SharedShape::new(s), local, mesh_of(&v, &t, &(pose * local)))
+                }
+                ObstacleShape::Capsule => {
+                    let s = Capsule::new_z(
+                        o.half_height.ok_or_else(|| missing("half_height"))?,
+                        o.radius.ok_or_else(|| missing("radius"))?,
+                    );
+                    let (v, t) = s.to_trimesh(16, 16);
+                    (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, &pose))
+                }
+            };
+            let at = pose * local;
+            let bound = Bound::Box(shape.compute_aabb(&at));
+            geometry.meshes.push((o.name.clone(), mesh));
+            add(&o.name, shape, at, bound, &mut colliders, &mut bodies);
+        }
+        let hull_radius = hull.points().iter().map(|p| p.length()).fold(0.0, f64::max);
+        let vehicle = bodies.insert(RigidBodyBuilder::kinematic_position_based());
+        colliders.insert_with_parent(
+            ColliderBuilder::new(SharedShape::new(hull.clone())),
+            vehicle,
+            &mut bodies,
+        );
+        let mut sensors = Vec::new();
+        for s in &spec.sensors {
+            let directions = sensor_directions(s);
+            geometry.sensors.push(SensorGeometry {
+                name: s.name.clone(),
+                origin: s.position,
+                directions: directions.iter().map(|d| [d.x, d.y, d.z]).collect(),
+                max_range: s.max_range,
+            });
+            sensors.push(Sensor {
+                origin: Vector::new(s.position[0], s.position[1], s.position[2]),
+                directions,
+                max_range: s.max_range,
+                period: 1.0 / s.rate.unwrap_or(10.0),
+                next: 0.0,
+                noise_std: s.noise_std,
+                rng: ChaCha8Rng::seed_from_u64(s.seed),
+            });
+        }
+        let n_rays = sensors.iter().map(|s| s.directions.len()).sum();
+        // One collision-detection pass builds rapier's broad-phase BVH over the static
+        // colliders; they never move, so it is not run again.
+        let mut broad_phase = BroadPhaseBvh::new();
+        let mut narrow_phase = NarrowPhase::new();
+        CollisionPipeline::new().step(
+            0.0,
+            &mut IslandManager::new(),
+            &mut broad_phase,
+            &mut narrow_phase,
+            &mut bodies,
+            &mut colliders,
+            &(),
+            &(),
+        );
+        Ok(Self {
+            bodies,
+            colliders,
+            broad_phase,
+            narrow_phase,
+            vehicle,
+            hull,
+            hull_radius,
+            pose: Pose::IDENTITY,
+            objects,
+            sensors,
+            ranges: vec![f64::NAN; n_rays],
+            on_collision: spec.on_collision,
+            geometry,
+        })
+    }
+
+    /// The static geometry, for recorders.
+    pub fn geometry(&self) -> &WorldGeometry {
+        &self.geometry
+    }
+
+    /// Move the vehicle's kinematic body to `eta` (NED, rad).
+    pub fn set_pose(&mut self, eta: &[f64; 6]) {
+        self.pose = ned_pose(eta);
+        if let Some(b) = self.bodies.get_mut(self.vehicle) {
+            b.set_position(self.pose, false);
+        }
+    }
+
+    /// Contacts that began at this pose (a contact is reported once, when it starts; it can
+    /// start again after the vehicle has left the object).
+    pub fn contacts(&mut self, t: f64) -> Vec<Contact> {
+        let c = self.pose.translation;
+        let r = self.hull_radius;
+        let sphere = Aabb::new(c - Vector::splat(r), c + Vector::splat(r));
+        let mut began = Vec::new();
+        for o in &mut self.objects {
+            // Skip what cannot touch the hull's bounding sphere.
+            let near = match &o.bound {
+                Bound::Flat(depth) => c.z + r >= *depth,
+                Bound::Grid(g) => c.z + r >= g.shallowest_under(c.x, c.y, r),
+                Bound::Box(b) => b.intersects(&sphere),
+            };
+            if !near {
+                o.touching = false;
+                continue;
+            }
+            let Some(co) = self.colliders.get(o.collider) else {
+                continue;
+            };
+            // The object first: parry 0.31's convex-halfspace contact (hull first) applies
+            // the relative pose the wrong way round; halfspace-first is right.
+            let hit = query::contact(co.position(), co.shape(), &self.pose, &self.hull, 0.0)
+                .ok()
+                .flatten()
+                .filter(|k| k.dist <= 0.0);
+            match hit {
+                Some(k) if !o.touching => {
+                    o.touching = true;
+                    began.push(Contact {
+                        t,
+                        object: o.name.clone(),
+                        point: [k.point1.x, k.point1.y, k.point1.z],
+                        penetration: -k.dist,
+                    });
+                }
+                Some(_) => {}
+                None => o.touching = false,
+            }
+        }
+        began
+    }
+
+    /// Update the sensors whose time has come (rays from the current pose). Returns `true`
+    /// when a reading changed.
+    pub fn scan(&mut self, t: f64) -> bool {
+        let query = self.broad_phase.as_query_pipeline(
+            self.narrow_phase.query_dispatcher(),
+            &self.bodies,
+            &self.colliders,
+            QueryFilter::default().exclude_rigid_body(self.vehicle),
+        );
+        let mut k = 0;
+        let mut changed = false;
+        for s in &mut self.sensors {
+            let due = t + 1e-9 >= s.next;
+            if due {
+                s.next += s.period * ((t + 1e-9 - s.next) / s.period).floor().max(0.0) + s.period;
+            }
+            for d in &s.directions {
+                if due {
+                    let origin = self.pose.transform_point(s.origin);
+                    let dir = self.pose.transform_vector(*d);
+                    let range = query
+                        .cast_ray(&Ray::new(origin, dir), s.max_range, true)
+                        .map_or(f64::NAN, |(_, toi)| toi);
+                    let noise = if s.noise_std > 0.0 {
+                        s.noise_std * standard_normal(&mut s.rng)
+                    } else {
+                        0.0
+                    };
+                    // No return stays NaN (f64::max would turn it into 0).
+                    self.ranges[k] = if range.is_finite() {
+                        (range + noise).max(0.0)
+                    } else {
+                        f64::NAN
+                    };
+                    changed = true;
+                }
+                k += 1;
+            }
+        }
+        changed
+    }
+
+    /// The latest range of every ray, sensors in scene order (m; NaN: nothing within range).
+    pub fn ranges(&self) -> &[f64] {
+        &self.ranges
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid() -> Grid {
+        Grid {
+            x0: -10.0,
+            y0: 5.0,
+            dx: 10.0,
+            dy: 20.0,
+            depths: vec![
+                vec![50.0, 52.0, 60.0],
+                vec![48.0, 55.0, 58.0],
+                vec![45.0, 47.0, 70.0],
+            ],
+        }
+    }
+
+    /// Depth of the heightfield straight below (x, y), by a ray cast on the parry shape.
+    fn cast_depth(field: &HeightField, pose: &Pose, x: f64, y: f64) -> f64 {
+        let ray = Ray::new(Vector::new(x, y, 0.0), Vector::new(0.0, 0.0, 1.0));
+        use parry3d_f64::query::RayCast;
+        field
+            .cast_ray(pose, &ray, 1000.0, true)
+            .expect("over the grid")
+    }
+
+    #[test]
+    fn heightfield_is_the_grid_at_its_nodes_and_on_its_edges() {
+        let g = grid();
+        let (field, pose) = seabed_grid(&g);
+        for i in 0..3 {
+            for j in 0..3 {
+                let (x, y) = (g.x0 + i as f64 * g.dx, g.y0 + j as f64 * g.dy);
+                // A ray exactly on the outer boundary may miss: 1 um inside it.
+                let inside = |v: f64, lo: f64, hi: f64| v.clamp(lo + 1e-6, hi - 1e-6);
+                let (xi, yi) = (
+                    inside(x, g.x0, g.x0 + 2.0 * g.dx),
+                    inside(y, g.y0, g.y0 + 2.0 * g.dy),
+                );
+                let d = cast_depth(&field, &pose, xi, yi);
+                assert!(
+                    (d - g.bilinear(xi, yi)).abs() < 1e-6,
+                    "node ({i}, {j}): {d}"
+                );
+                assert!((d - g.depths[i][j]).abs() < 1e-4, "node ({i}, {j}): {d}");
+                // Half-way along the cell edges the triangulation is linear, as bilinear is
+                // (1e-6: the 1 um step inside the boundary meets the twist).
+                if i < 2 {
+                    let d = cast_depth(&field, &pose, x + g.dx / 2.0, yi);
+                    assert!((d - g.bilinear(x + g.dx / 2.0, yi)).abs() < 1e-6);
+                }
+                if j < 2 {
+                    let d = cast_depth(&field, &pose, xi, y + g.dy / 2.0);
+                    assert!((d - g.bilinear(xi, y + g.dy / 2.0)).abs() < 1e-6);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn inside_a_cell_the_heightfield_departs_from_bilinear_by_at_most_a_quarter_twist() {
+        // Two triangles per cell against the bilinear patch: they differ by the twist
+        // term, |d00 - d10 - d01 + d11| s t or (1-s)(1-t) <= twist / 4. Subdividing k times
+        // divides the bound by k^2.
+        for k in [1, 4] {
+            let g = grid();
+            let fine = g.subdivided(k);
+            let (field, pose) = seabed_grid(&fine);
+            let d = &g.depths;
+            let twist = (0..2)
+                .flat_map(|i| (0..2).map(move |j| (i, j)))
+                .map(|(i, j)| (d[i][j] - d[i + 1][j] - d[i][j + 1] + d[i + 1][j + 1]).abs())
+                .fold(0.0, f64::max);
+            let bound = twist / 4.0 / (k * k) as f64 + 1e-9;
+            let mut worst: f64 = 0.0;
+            for a in 1..40 {
+                for b in 1..40 {
+                    let x = g.x0 + 2.0 * g.dx * a as f64 / 40.0;
+                    let y = g.y0 + 2.0 * g.dy * b as f64 / 40.0;
+                    let e = (cast_depth(&field, &pose, x, y) - g.bilinear(x, y)).abs();
+                    worst = worst.max(e);
+                }
+            }
+            assert!(worst <= bound, "k = {k}: {worst} > {bound}");
+            assert!(worst > 0.0 || twist == 0.0);
+        }
+    }
+}

@@ -1,0 +1,97 @@
+//! `fathom check-vehicle`: what the hull's geometry says about the model's buoyancy and
+//! inertia.
+
+use clap::Args;
+use fathom_model::{NpsAuv2, Remus100};
+use fathom_sim::hull::{BUOYANCY_MARGIN, HullCheck, HullProfile, INERTIA_MARGIN};
+use fathom_sim::scenario::AnyVehicle;
+
+use crate::failure::Failure;
+use crate::vehicle::VehicleKind;
+
+/// Compare the hull shape (a Myring body of revolution, the parry convex hull used for
+/// contacts) with the model: rho g V against the buoyancy, the inertia of the hull as a
+/// uniform solid of the model's mass against the model's. Prints a warning for each that
+/// differs by more than its margin (buoyancy 10 %, inertia 30 %); exit code 0 either way.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Examples:\n  fathom check-vehicle --vehicle remus100\n  fathom check-vehicle --vehicle nps-auv2 --json"
+)]
+pub struct CheckVehicleArgs {
+    /// The vehicle model.
+    #[arg(long, value_enum)]
+    vehicle: VehicleKind,
+    /// Print the figures as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Run `fathom check-vehicle`.
+pub fn run(args: &CheckVehicleArgs) -> Result<(), Failure> {
+    let (vehicle, profile) = match args.vehicle {
+        VehicleKind::NpsAuv2 => {
+            let v = NpsAuv2::default();
+            let p = HullProfile::nps_auv2(v.params().length, v.params().hull_width);
+            (AnyVehicle::NpsAuv2(v), p)
+        }
+        VehicleKind::Remus100 => {
+            let v = Remus100::default();
+            let p = HullProfile::myring_remus(v.params().length, v.params().diameter);
+            (AnyVehicle::Remus100(v), p)
+        }
+    };
+    let check: HullCheck = vehicle.hull_check(&profile);
+    let warnings = check.warnings();
+    if args.json {
+        let value = serde_json::json!({
+            "profile": {
+                "length": profile.length(), "diameter": profile.d,
+                "nose": profile.a, "middle": profile.b, "tail": profile.c,
+                "nose_exponent": profile.n, "tail_angle_rad": profile.tail_angle,
+            },
+            "check": check,
+            "margins": { "buoyancy": BUOYANCY_MARGIN, "inertia": INERTIA_MARGIN },
+            "warnings": warnings,
+        });
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&value).map_err(|e| Failure::run(anyhow::anyhow!(e)))?
+        );
+        return Ok(());
+    }
+    println!(
+        "hull: Myring body of revolution, {:.3} m long, {:.3} m across (nose {:.3} m, middle {:.3} m, tail {:.3} m), convex hull of 48 x 32 points",
+        profile.length(),
+        profile.d,
+        profile.a,
+        profile.b,
+        profile.c
+    );
+    println!("displaced volume     V      = {:.5} m^3", check.volume);
+    println!(
+        "buoyancy             rho g V = {:10.1} N    model B = {:10.1} N    ({:+.1} %)",
+        check.geometric_buoyancy,
+        check.model_buoyancy,
+        100.0 * (check.geometric_buoyancy / check.model_buoyancy - 1.0)
+    );
+    for (k, axis) in ["I_x", "I_y", "I_z"].iter().enumerate() {
+        println!(
+            "inertia (uniform, m = {:.1} kg) {axis} = {:10.2} kg m^2    model {:10.2} kg m^2    ({:+.1} %)",
+            check.model_mass,
+            check.geometric_inertia[k],
+            check.model_inertia[k],
+            100.0 * (check.geometric_inertia[k] / check.model_inertia[k] - 1.0)
+        );
+    }
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    if warnings.is_empty() {
+        println!(
+            "ok: within the margins (buoyancy {:.0} %, inertia {:.0} %)",
+            100.0 * BUOYANCY_MARGIN,
+            100.0 * INERTIA_MARGIN
+        );
+    }
+    Ok(())
+}
