@@ -95,7 +95,14 @@ proptest! {
         for e in &edits {
             text = apply(&text, e);
         }
-        match SceneSource::new("fuzz.toml", text).parse() {
+        // A seabed CSV named by a scene is the shipped one next to the mission scenes.
+        let read = |p: &std::path::Path| {
+            let name = p.file_name().unwrap_or_default();
+            std::fs::read_to_string(
+                std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/missions").join(name),
+            )
+        };
+        match SceneSource::new("fuzz.toml", text).parse_with_files(read) {
             Ok(_) => {}
             Err(err) => {
                 let shown = err.to_string();

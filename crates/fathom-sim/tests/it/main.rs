@@ -23,7 +23,7 @@ pub fn scene_file(rel: &str) -> Scene {
     let path = repo().join(rel);
     let text = std::fs::read_to_string(&path).expect("scene file");
     SceneSource::new(&path, text)
-        .parse()
+        .parse_with_files(|p| std::fs::read_to_string(p))
         .unwrap_or_else(|e| panic!("{e}"))
 }
 

@@ -1,0 +1,109 @@
+//! What the world costs per integration step (`cargo bench -p fathom-sim --bench world`):
+//! pose sync, the contact check and three rays (an altimeter and a two-beam sonar, all due
+//! every step). Figures: `docs/PERFORMANCE.md`.
+
+#![allow(missing_docs, reason = "criterion macros")]
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use fathom_scene::SceneSource;
+use fathom_sim::hull::HullProfile;
+use fathom_sim::world::World;
+
+const WORLD: &str = r#"
+name = "bench"
+[vehicle]
+model = "nps-auv2"
+[plant]
+kind = "nonlinear"
+speed = 1.2
+[simulation]
+duration = 1.0
+[[controller]]
+name = "c"
+[world]
+SEABED
+[[world.obstacle]]
+name = "wall"
+shape = "box"
+position = [200.0, 0.0, 20.0]
+half_extents = [1.0, 20.0, 10.0]
+[[world.obstacle]]
+name = "rock"
+shape = "sphere"
+position = [60.0, 40.0, 30.0]
+radius = 4.0
+[[world.sensor]]
+name = "altimeter"
+kind = "altimeter"
+max_range = 100.0
+rate = 100.0
+[[world.sensor]]
+name = "sonar"
+kind = "sonar"
+beams = 2
+fov_deg = 30.0
+max_range = 50.0
+rate = 100.0
+"#;
+
+fn world(seabed: &str) -> World {
+    let text = WORLD.replace("SEABED", seabed);
+    let scene = SceneSource::new("bench.toml", text).parse().expect("scene");
+    World::new(
+        scene.world.as_ref().expect("world"),
+        HullProfile::nps_auv2(5.3, 0.53).shape(),
+    )
+    .expect("world")
+}
+
+fn step(w: &mut World, k: &mut u64, depth: f64) {
+    let t = *k as f64 * 0.01;
+    *k += 1;
+    // Cruising north at 1.2 m/s, slightly pitched and rolling.
+    let eta = [1.2 * t % 100.0, 0.3, depth, 0.02, -0.05, 0.01];
+    w.set_pose(black_box(&eta));
+    black_box(w.contacts(t));
+    black_box(w.scan(t));
+}
+
+fn benches(c: &mut Criterion) {
+    let grid = {
+        let rows: Vec<String> = (0..41)
+            .map(|i| {
+                let row: Vec<String> = (0..41)
+                    .map(|j| {
+                        format!(
+                            "{:.2}",
+                            60.0 + 5.0 * ((i as f64) * 0.3).sin() * ((j as f64) * 0.2).cos()
+                        )
+                    })
+                    .collect();
+                format!("[{}]", row.join(", "))
+            })
+            .collect();
+        format!(
+            "seabed = {{ x0 = -100.0, y0 = -100.0, dx = 5.0, dy = 5.0, depths = [{}] }}",
+            rows.join(", ")
+        )
+    };
+    let mut g = c.benchmark_group("world_step");
+    for (name, seabed, depth) in [
+        (
+            "flat_seabed_far",
+            "seabed = { depth = 100.0 }".to_owned(),
+            20.0,
+        ),
+        ("grid_seabed_far", grid.clone(), 20.0),
+        ("grid_seabed_close", grid, 53.0),
+    ] {
+        let mut w = world(&seabed);
+        let mut k = 0;
+        g.bench_function(name, |b| b.iter(|| step(&mut w, &mut k, depth)));
+    }
+    g.finish();
+}
+
+criterion_group!(world_bench, benches);
+criterion_main!(world_bench);
