@@ -9,6 +9,7 @@ mod figures;
 mod linearize;
 mod output;
 mod run;
+mod sweep;
 mod validate;
 mod vehicle;
 
@@ -28,7 +29,8 @@ use crate::failure::Failure;
     fathom eval --vehicle remus100 --input states.csv --corrected\n  \
     fathom linearize --vehicle nps-auv2 --speed 1.2 --json\n  \
     fathom validate --vehicle nps-auv2 --speed 0.8,1.2,1.8 --plots plots/\n  \
-    fathom check-vehicle --vehicle remus100\n\n\
+    fathom check-vehicle --vehicle remus100\n  \
+    fathom sweep scenes/missions/paper_full_vehicle.toml --seeds 20 --uncertainty 0,20,40\n\n\
     Exit codes: 0 success, 1 the run failed, 2 bad input.")]
 struct Cli {
     #[command(subcommand)]
@@ -43,6 +45,8 @@ enum Command {
     Linearize(linearize::LinearizeArgs),
     Validate(validate::ValidateArgs),
     CheckVehicle(check_vehicle::CheckVehicleArgs),
+    Sweep(sweep::SweepArgs),
+    Merge(sweep::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -54,6 +58,8 @@ fn main() -> ExitCode {
         Command::Linearize(args) => linearize::run(&args),
         Command::Validate(args) => validate::run(&args),
         Command::CheckVehicle(args) => check_vehicle::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
+        Command::Merge(args) => sweep::merge(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

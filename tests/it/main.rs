@@ -5,6 +5,7 @@
 mod eval;
 mod linearize;
 mod run;
+mod sweep;
 mod world;
 
 use std::path::{Path, PathBuf};

@@ -308,6 +308,15 @@ pub struct Uncertainty {
     /// Seed of the `random` pattern.
     #[serde(default)]
     pub seed: u64,
+    /// Nonlinear plant: also scale the mass (the weight; the buoyancy stays).
+    #[serde(default)]
+    pub mass: bool,
+    /// Nonlinear plant: also scale the moments of inertia.
+    #[serde(default)]
+    pub inertia: bool,
+    /// Nonlinear plant: also scale the metacentric height BG (`z_g - z_b`, z_b kept).
+    #[serde(default)]
+    pub bg: bool,
 }
 
 /// How the current speed varies in time.

@@ -13,6 +13,7 @@ pub mod metrics;
 pub mod recorder;
 pub mod runner;
 pub mod scenario;
+pub mod sweep;
 pub mod world;
 
 pub use error::SimError;

@@ -154,6 +154,64 @@ fn perturb<P: Serialize + DeserializeOwned>(
             }
         }
     }
+    // The options, drawn after the coefficients (so switching one on does not change the
+    // coefficients' draws), in the order mass, inertia, BG.
+    let draw = |rng: &mut ChaCha8Rng| match u.pattern {
+        UncertaintyPattern::Adverse => 1.0 - p,
+        UncertaintyPattern::Random => 1.0 + p * uniform(rng),
+    };
+    if let Some(obj) = value.as_object_mut() {
+        let has_weight = obj.contains_key("weight");
+        let has_inertia = obj.contains_key("i_x");
+        let mut scale = |names: &[&str], key: &str, rng: &mut ChaCha8Rng| -> Result<(), SimError> {
+            for n in names {
+                let slot = obj.get_mut(*n).ok_or_else(|| {
+                    scene_err(
+                        &format!("environment.uncertainty.{key}"),
+                        format!("this vehicle has no `{n}` to scale"),
+                    )
+                })?;
+                let f = draw(rng);
+                let x = slot.as_f64().unwrap_or(0.0);
+                *slot = serde_json::json!(x * f);
+                factors.insert((*n).to_owned(), f);
+            }
+            Ok(())
+        };
+        if u.mass {
+            // NPS AUV II: the weight W (m = W / g); REMUS 100: the density of its spheroid
+            // (MSS spheroid.m), which scales mass and inertia together.
+            let names: &[&str] = if has_weight {
+                &["weight"]
+            } else {
+                &["rho_mass"]
+            };
+            scale(names, "mass", &mut rng)?;
+        }
+        if u.inertia {
+            if !has_inertia {
+                return Err(scene_err(
+                    "environment.uncertainty.inertia",
+                    "remus100's inertia follows from its mass (MSS spheroid.m): use `mass`",
+                ));
+            }
+            scale(&["i_x", "i_y", "i_z"], "inertia", &mut rng)?;
+        }
+    }
+    if u.bg
+        && let Some(obj) = value.as_object_mut()
+    {
+        let get = |k: &str| obj.get(k).and_then(serde_json::Value::as_f64);
+        let (Some(z_g), Some(z_b)) = (get("z_g"), get("z_b")) else {
+            return Err(scene_err(
+                "environment.uncertainty.bg",
+                "this vehicle has no z_g, z_b",
+            ));
+        };
+        let f = draw(&mut rng);
+        obj.insert("z_g".into(), serde_json::json!(z_b + f * (z_g - z_b)));
+        factors.insert("BG".into(), f);
+    }
     let out = serde_json::from_value(value)
         .map_err(|e| scene_err("environment.uncertainty", e.to_string()))?;
     Ok((out, factors))

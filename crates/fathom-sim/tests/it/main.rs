@@ -7,6 +7,7 @@
 mod environment;
 mod paper;
 mod runner;
+mod sweep;
 mod world;
 
 use std::path::{Path, PathBuf};

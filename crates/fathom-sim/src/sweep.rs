@@ -1,0 +1,444 @@
+//! Monte-Carlo sweeps: one scene run for every controller set x uncertainty level x seed,
+//! in parallel with rayon, with results that do not depend on the thread count.
+//!
+//! Every run is the scene with one controller set, the parametric uncertainty
+//! `{ percent, pattern = "random", seed }` (the scene's `mass`, `inertia`, `bg` switches
+//! kept), and the seed also given to a Gauss-Markov current, if the scene has one. Runs are
+//! numbered in the order uncertainty level, controller, seed; a shard `i/N` takes the runs
+//! whose index is `i` modulo `N`, so shards are disjoint and [`merge`] puts them back in
+//! order. Each run is single-threaded and deterministic and the rows are collected by index,
+//! so the same plan gives the same rows on any number of threads and shards.
+
+use std::sync::atomic::AtomicBool;
+
+use fathom_scene::{CurrentKind, Scene, Uncertainty, UncertaintyPattern};
+use rayon::prelude::*;
+
+use crate::metrics::{PlaneMetrics, RunMetrics};
+use crate::{Scenario, SimError};
+
+/// What to sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepPlan {
+    /// Controller set names, from the scene's `[[controller]]`s.
+    pub controllers: Vec<String>,
+    /// Uncertainty levels (%).
+    pub uncertainty: Vec<f64>,
+    /// Number of seeds per controller and level (seeds `first_seed ..`).
+    pub seeds: u64,
+    /// The first seed.
+    pub first_seed: u64,
+}
+
+/// One run of a sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepRun {
+    /// Position in the plan (the row order of the results).
+    pub index: usize,
+    /// Controller set name.
+    pub controller: String,
+    /// Uncertainty (%).
+    pub uncertainty: f64,
+    /// Seed of the uncertainty draw (and of a Gauss-Markov current).
+    pub seed: u64,
+}
+
+/// A shard `index/count` (0-based index).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// This shard, `0 ..= count - 1`.
+    pub index: usize,
+    /// Number of shards, >= 1.
+    pub count: usize,
+}
+
+impl Shard {
+    /// The whole sweep.
+    pub const ALL: Shard = Shard { index: 0, count: 1 };
+}
+
+impl SweepPlan {
+    /// Every run of the plan, in index order.
+    pub fn runs(&self) -> Vec<SweepRun> {
+        let mut runs = Vec::new();
+        for &u in &self.uncertainty {
+            for c in &self.controllers {
+                for s in 0..self.seeds {
+                    runs.push(SweepRun {
+                        index: runs.len(),
+                        controller: c.clone(),
+                        uncertainty: u,
+                        seed: self.first_seed + s,
+                    });
+                }
+            }
+        }
+        runs
+    }
+
+    /// The runs of one shard.
+    pub fn shard(&self, shard: Shard) -> Vec<SweepRun> {
+        self.runs()
+            .into_iter()
+            .filter(|r| r.index % shard.count == shard.index)
+            .collect()
+    }
+}
+
+/// One result row: the run and its metrics, as named columns ([`Row::columns`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// The run.
+    pub run: SweepRun,
+    /// Why the run stopped early (empty when it completed).
+    pub failure: String,
+    /// Metric values, in the order of the sweep's metric columns.
+    pub values: Vec<f64>,
+}
+
+/// The metric columns of a scene's runs: `simulated_secs`, `collisions`, and per plane
+/// controlled `<plane>_<metric>` (for per-step metrics, the largest over the steps).
+pub fn metric_columns(scene: &Scene) -> Vec<String> {
+    let mut cols = vec!["simulated_secs".to_owned(), "collisions".to_owned()];
+    for plane in planes(scene) {
+        for m in PLANE_METRICS {
+            cols.push(format!("{plane}_{m}"));
+        }
+    }
+    cols
+}
+
+const PLANE_METRICS: [&str; 11] = [
+    "rms_error",
+    "max_error",
+    "iae",
+    "overshoot_pct_max",
+    "settling_time_max",
+    "steady_state_error_max",
+    "control_energy",
+    "control_total_variation",
+    "time_saturated",
+    "rms_e",
+    "rms_e_minus_e_hat",
+];
+
+fn planes(scene: &Scene) -> Vec<&'static str> {
+    let mut p = Vec::new();
+    if scene.controllers.iter().any(|c| c.steering.is_some()) {
+        p.push("steering");
+    }
+    if scene.controllers.iter().any(|c| c.diving.is_some()) {
+        p.push("diving");
+    }
+    p
+}
+
+fn max_of(v: &[f64]) -> f64 {
+    // NaN (a step that never settled) wins: it is the worst case.
+    v.iter().copied().fold(f64::NEG_INFINITY, |a, b| {
+        if a.is_nan() || b.is_nan() {
+            f64::NAN
+        } else {
+            a.max(b)
+        }
+    })
+}
+
+fn plane_values(m: Option<&PlaneMetrics>) -> [f64; 11] {
+    match m {
+        None => [f64::NAN; 11],
+        Some(m) => [
+            m.rms_error,
+            m.max_error,
+            m.iae,
+            if m.overshoot_pct.is_empty() {
+                f64::NAN
+            } else {
+                max_of(&m.overshoot_pct)
+            },
+            if m.settling_time.is_empty() {
+                f64::NAN
+            } else {
+                max_of(&m.settling_time)
+            },
+            if m.steady_state_error.is_empty() {
+                f64::NAN
+            } else {
+                max_of(&m.steady_state_error)
+            },
+            m.control_energy,
+            m.control_total_variation,
+            m.time_saturated,
+            m.rms_e,
+            m.rms_e_minus_e_hat,
+        ],
+    }
+}
+
+/// The scene of one run.
+pub fn run_scene(base: &Scene, r: &SweepRun) -> Result<Scene, SimError> {
+    let mut scene = base.clone();
+    let set = base
+        .controllers
+        .iter()
+        .find(|c| c.name == r.controller)
+        .cloned()
+        .ok_or_else(|| SimError::Scene {
+            key: "controller".into(),
+            message: format!(
+                "no controller set named `{}`; the scene has {}",
+                r.controller,
+                base.controllers
+                    .iter()
+                    .map(|c| format!("`{}`", c.name))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        })?;
+    scene.controllers = vec![set];
+    // Seeded draws: the sweep's uncertainty is always the `random` pattern; which
+    // parameters it reaches (mass, inertia, BG) comes from the scene.
+    let mut u = base.environment.uncertainty.unwrap_or(Uncertainty {
+        percent: 0.0,
+        pattern: UncertaintyPattern::Random,
+        seed: 0,
+        mass: false,
+        inertia: false,
+        bg: false,
+    });
+    u.percent = r.uncertainty;
+    u.pattern = UncertaintyPattern::Random;
+    u.seed = r.seed;
+    scene.environment.uncertainty = Some(u);
+    if let Some(c) = scene.environment.current.as_mut()
+        && c.kind == CurrentKind::GaussMarkov
+    {
+        c.seed = r.seed;
+    }
+    scene.output.recording = None;
+    scene.output.csv = None;
+    scene.output.metrics = None;
+    Ok(scene)
+}
+
+/// Run one sweep run.
+pub fn run_one(base: &Scene, r: &SweepRun, stop: &AtomicBool) -> Result<Row, SimError> {
+    let scene = run_scene(base, r)?;
+    let sc = Scenario::build(&scene)?;
+    let outcome = crate::run(&sc, &mut [], stop, &mut |_, _| {})?;
+    let failure = outcome
+        .failures
+        .first()
+        .map(|f| f.to_string())
+        .unwrap_or_default();
+    let m: &RunMetrics = outcome.metrics.first().ok_or_else(|| SimError::Scene {
+        key: "controller".into(),
+        message: "the run produced no metrics".into(),
+    })?;
+    let mut values = vec![m.simulated_secs, m.collisions.len() as f64];
+    for plane in planes(base) {
+        let pm = if plane == "steering" {
+            m.steering.as_ref()
+        } else {
+            m.diving.as_ref()
+        };
+        values.extend(plane_values(pm));
+    }
+    Ok(Row {
+        run: r.clone(),
+        failure,
+        values,
+    })
+}
+
+/// Run `runs` of the scene on `threads` threads (all cores when `None`), calling
+/// `progress` after each run. Rows come back in the order of `runs`.
+pub fn sweep(
+    base: &Scene,
+    runs: &[SweepRun],
+    threads: Option<usize>,
+    stop: &AtomicBool,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Row>, SimError> {
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        builder = builder.num_threads(n);
+    }
+    let pool = builder.build().map_err(|e| SimError::Scene {
+        key: "threads".into(),
+        message: e.to_string(),
+    })?;
+    pool.install(|| {
+        runs.par_iter()
+            .map(|r| {
+                let row = run_one(base, r, stop);
+                progress();
+                row
+            })
+            .collect()
+    })
+}
+
+/// One line of the summary: a metric's median and 95th percentile over the seeds of one
+/// controller and uncertainty level (NaN values, such as a step that never settled, are
+/// counted in `nan` and left out of the statistics).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SummaryRow {
+    /// Controller set.
+    pub controller: String,
+    /// Uncertainty (%).
+    pub uncertainty: f64,
+    /// Metric column.
+    pub metric: String,
+    /// Runs with a value.
+    pub n: usize,
+    /// Runs with NaN.
+    pub nan: usize,
+    /// Median.
+    pub median: f64,
+    /// 95th percentile.
+    pub p95: f64,
+    /// Smallest and largest value.
+    pub min: f64,
+    /// Largest value.
+    pub max: f64,
+}
+
+/// The `q`-quantile (0..=1) of sorted values by linear interpolation between order
+/// statistics (Hyndman and Fan type 7, as R's and numpy's default).
+pub fn quantile(sorted: &[f64], q: f64) -> f64 {
+    match sorted.len() {
+        0 => f64::NAN,
+        1 => sorted[0],
+        n => {
+            let h = (n - 1) as f64 * q;
+            let (lo, hi) = (h.floor() as usize, h.ceil() as usize);
+            sorted[lo] + (h - lo as f64) * (sorted[hi] - sorted[lo])
+        }
+    }
+}
+
+/// The values of `metric` (column `k`) per (controller, uncertainty), in the order they
+/// first appear in `rows`.
+pub fn groups(rows: &[Row], k: usize) -> Vec<((String, f64), Vec<f64>)> {
+    let mut out: Vec<((String, f64), Vec<f64>)> = Vec::new();
+    for r in rows {
+        let key = (r.run.controller.clone(), r.run.uncertainty);
+        let v = r.values.get(k).copied().unwrap_or(f64::NAN);
+        match out
+            .iter_mut()
+            .find(|(g, _)| g.0 == key.0 && g.1.to_bits() == key.1.to_bits())
+        {
+            Some((_, vs)) => vs.push(v),
+            None => out.push((key, vec![v])),
+        }
+    }
+    out
+}
+
+/// The summary of every metric column.
+pub fn summary(rows: &[Row], columns: &[String]) -> Vec<SummaryRow> {
+    let mut out = Vec::new();
+    for (k, metric) in columns.iter().enumerate() {
+        for ((controller, uncertainty), vs) in groups(rows, k) {
+            let mut finite: Vec<f64> = vs.iter().copied().filter(|v| !v.is_nan()).collect();
+            finite.sort_by(f64::total_cmp);
+            out.push(SummaryRow {
+                controller,
+                uncertainty,
+                metric: metric.clone(),
+                n: finite.len(),
+                nan: vs.len() - finite.len(),
+                median: quantile(&finite, 0.5),
+                p95: quantile(&finite, 0.95),
+                min: finite.first().copied().unwrap_or(f64::NAN),
+                max: finite.last().copied().unwrap_or(f64::NAN),
+            });
+        }
+    }
+    out
+}
+
+/// Why shards do not merge.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MergeError {
+    /// Two shards hold the same run.
+    #[error("run {0} appears in two shards")]
+    Duplicate(usize),
+    /// A run of `0..n` is in no shard.
+    #[error("run {0} is missing (of {1}): a shard was not merged, or did not finish")]
+    Missing(usize, usize),
+}
+
+/// Join the rows of shards into one sweep, in index order; every index `0..n` must appear
+/// once.
+pub fn merge(shards: Vec<Vec<Row>>) -> Result<Vec<Row>, MergeError> {
+    let mut rows: Vec<Row> = shards.into_iter().flatten().collect();
+    rows.sort_by_key(|r| r.run.index);
+    for w in rows.windows(2) {
+        if w[0].run.index == w[1].run.index {
+            return Err(MergeError::Duplicate(w[0].run.index));
+        }
+    }
+    let n = rows.last().map_or(0, |r| r.run.index + 1);
+    for (i, r) in rows.iter().enumerate() {
+        if r.run.index != i {
+            return Err(MergeError::Missing(i, n));
+        }
+    }
+    Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles_interpolate_between_order_statistics() {
+        let v = [1.0, 2.0, 3.0, 4.0, 5.0];
+        assert_eq!(quantile(&v, 0.5).to_bits(), 3.0f64.to_bits());
+        // h = 4 * 0.95 = 3.8: 4 + 0.8 * (5 - 4).
+        assert!((quantile(&v, 0.95) - 4.8).abs() < 1e-12);
+        assert!((quantile(&[1.0, 3.0], 0.5) - 2.0).abs() < 1e-12);
+        assert!(quantile(&[], 0.5).is_nan());
+    }
+
+    #[test]
+    fn shards_partition_the_plan_and_merge_back_in_order() {
+        let plan = SweepPlan {
+            controllers: vec!["a".into(), "b".into()],
+            uncertainty: vec![0.0, 20.0, 40.0],
+            seeds: 5,
+            first_seed: 10,
+        };
+        let all = plan.runs();
+        assert_eq!(all.len(), 30);
+        let row = |r: SweepRun| Row {
+            values: vec![r.index as f64],
+            run: r,
+            failure: String::new(),
+        };
+        let shards: Vec<Vec<Row>> = (0..4)
+            .map(|i| {
+                plan.shard(Shard { index: i, count: 4 })
+                    .into_iter()
+                    .map(row)
+                    .collect()
+            })
+            .collect();
+        assert_eq!(shards.iter().map(Vec::len).sum::<usize>(), 30);
+        let merged = merge(shards.clone()).expect("merge");
+        assert_eq!(
+            merged.iter().map(|r| r.run.clone()).collect::<Vec<_>>(),
+            all,
+            "the same runs in the same order"
+        );
+        let mut dup = shards.clone();
+        let first = dup[0][0].clone();
+        dup[1].push(first);
+        assert_eq!(merge(dup), Err(MergeError::Duplicate(0)));
+        let mut missing = shards;
+        missing.remove(2);
+        assert!(matches!(merge(missing), Err(MergeError::Missing(2, _))));
+    }
+}

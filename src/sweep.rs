@@ -1,0 +1,476 @@
+//! `fathom sweep` and `fathom merge`: Monte-Carlo sweeps of a scene over controllers,
+//! uncertainty levels and seeds, their results table, summary and box plots.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use anyhow::Context;
+use clap::Args;
+use fathom_sim::sweep::{self, Row, Shard, SummaryRow, SweepPlan, SweepRun};
+use plotters::prelude::*;
+
+use crate::failure::{Failure, bad_input};
+use crate::output::write_atomic;
+use crate::run::load_scene;
+
+/// Run a scene many times: every controller set x uncertainty level x seed, in parallel.
+///
+/// Each run is the scene with one controller set and a random parametric uncertainty of the
+/// given size drawn from its seed (docs/NONLINEAR.md). Writes DIR/results.csv (one row per
+/// run, every metric), DIR/summary.csv (median and 95th percentile per controller and
+/// level) and DIR/plots/<metric>.svg (box plots). The output is the same at any thread
+/// count; `--shard I/N` runs every N-th run from I (0-based) and writes
+/// DIR/results.shard-I-of-N.csv for `fathom merge`.
+#[derive(Debug, Args)]
+#[command(after_help = "Examples:\n  \
+    fathom sweep scenes/missions/paper_full_vehicle.toml --seeds 20 --uncertainty 0,20,40\n  \
+    fathom sweep scenes/missions/paper_full_vehicle.toml --seeds 100 --uncertainty 0,20,40 --controllers ude-smc,smc,pid --threads 2\n  \
+    fathom sweep SCENE --seeds 1000 --uncertainty 20 --shard 3/8 -o out/sweep   (one of 8 machines)\n  \
+    fathom merge -o out/sweep out/sweep/results.shard-*-of-8.csv")]
+pub struct SweepArgs {
+    /// The scene file.
+    scene: PathBuf,
+    /// Seeds per controller and uncertainty level.
+    #[arg(long, default_value_t = 10)]
+    seeds: u64,
+    /// The first seed.
+    #[arg(long, default_value_t = 0)]
+    first_seed: u64,
+    /// Uncertainty levels in percent, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "0,20,40")]
+    uncertainty: Vec<f64>,
+    /// Controller sets (their names in the scene), comma-separated; default all.
+    #[arg(long, value_delimiter = ',')]
+    controllers: Vec<String>,
+    /// Simulated time of every run (s); default the scene's.
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Worker threads; default all cores.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Run one shard `I/N` of the sweep (I = 0 .. N-1).
+    #[arg(long)]
+    shard: Option<String>,
+    /// Output folder; default out/sweep/<scene name>.
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+    /// No progress bar and no summary.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Join the results of shards into one sweep: results, summary and plots.
+#[derive(Debug, Args)]
+#[command(after_help = "Example:\n  fathom merge -o out/sweep out/sweep/results.shard-*-of-8.csv")]
+pub struct MergeArgs {
+    /// The shards' results files (results.shard-I-of-N.csv).
+    #[arg(required = true)]
+    shards: Vec<PathBuf>,
+    /// Output folder.
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+fn parse_shard(s: &str) -> Result<Shard, Failure> {
+    let bad = || bad_input(format!("--shard must be I/N with 0 <= I < N, got `{s}`"));
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (index, count): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if count == 0 || index >= count {
+        return Err(bad());
+    }
+    Ok(Shard { index, count })
+}
+
+const FIXED: [&str; 5] = ["index", "controller", "uncertainty_pct", "seed", "failure"];
+
+fn fmt(v: f64) -> String {
+    if v.is_nan() {
+        String::new()
+    } else {
+        format!("{v}")
+    }
+}
+
+/// The results table as CSV text.
+fn results_csv(columns: &[String], rows: &[Row]) -> anyhow::Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(
+        FIXED
+            .iter()
+            .map(|s| s.to_string())
+            .chain(columns.iter().cloned()),
+    )?;
+    for r in rows {
+        let mut rec = vec![
+            r.run.index.to_string(),
+            r.run.controller.clone(),
+            fmt(r.run.uncertainty),
+            r.run.seed.to_string(),
+            r.failure.clone(),
+        ];
+        rec.extend(r.values.iter().map(|v| fmt(*v)));
+        w.write_record(rec)?;
+    }
+    Ok(w.into_inner()?)
+}
+
+/// Read a results table back: its metric columns and rows.
+fn read_results(path: &Path) -> Result<(Vec<String>, Vec<Row>), Failure> {
+    let mut r = csv::Reader::from_path(path)
+        .map_err(|e| bad_input(format!("cannot read {}: {e}", path.display())))?;
+    let header: Vec<String> = r
+        .headers()
+        .map_err(|e| bad_input(format!("{}: {e}", path.display())))?
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    if header.len() < FIXED.len() || header[..FIXED.len()] != FIXED.map(str::to_owned) {
+        return Err(bad_input(format!(
+            "{}: not a sweep results file (its header should start with {})",
+            path.display(),
+            FIXED.join(",")
+        )));
+    }
+    let mut rows = Vec::new();
+    for (line, rec) in r.records().enumerate() {
+        let rec = rec.map_err(|e| bad_input(format!("{}: {e}", path.display())))?;
+        let at = |k: usize| rec.get(k).unwrap_or("");
+        let num = |k: usize| -> Result<f64, Failure> {
+            let s = at(k);
+            if s.is_empty() {
+                Ok(f64::NAN)
+            } else {
+                s.parse().map_err(|_| {
+                    bad_input(format!(
+                        "{}:{}: column `{}`: expected a number, got `{s}`",
+                        path.display(),
+                        line + 2,
+                        header.get(k).map_or("?", String::as_str)
+                    ))
+                })
+            }
+        };
+        let int = |k: usize| -> Result<u64, Failure> {
+            at(k).parse().map_err(|_| {
+                bad_input(format!(
+                    "{}:{}: column `{}`: expected a whole number, got `{}`",
+                    path.display(),
+                    line + 2,
+                    header[k],
+                    at(k)
+                ))
+            })
+        };
+        let values = (FIXED.len()..header.len())
+            .map(num)
+            .collect::<Result<Vec<_>, _>>()?;
+        rows.push(Row {
+            run: SweepRun {
+                index: int(0)? as usize,
+                controller: at(1).to_owned(),
+                uncertainty: num(2)?,
+                seed: int(3)?,
+            },
+            failure: at(4).to_owned(),
+            values,
+        });
+    }
+    Ok((header[FIXED.len()..].to_vec(), rows))
+}
+
+fn summary_csv(summary: &[SummaryRow]) -> anyhow::Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record([
+        "controller",
+        "uncertainty_pct",
+        "metric",
+        "n",
+        "nan",
+        "median",
+        "p95",
+        "min",
+        "max",
+    ])?;
+    for s in summary {
+        w.write_record([
+            s.controller.clone(),
+            fmt(s.uncertainty),
+            s.metric.clone(),
+            s.n.to_string(),
+            s.nan.to_string(),
+            fmt(s.median),
+            fmt(s.p95),
+            fmt(s.min),
+            fmt(s.max),
+        ])?;
+    }
+    Ok(w.into_inner()?)
+}
+
+/// One SVG box plot per metric: a box per controller and level (quartiles, the median as a
+/// line, whiskers to the smallest and largest value, the 95th percentile as a dot).
+fn box_plots(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<usize> {
+    let colours = [
+        RGBColor(230, 120, 30),
+        RGBColor(40, 120, 220),
+        RGBColor(60, 170, 80),
+        RGBColor(200, 60, 160),
+        RGBColor(150, 150, 40),
+    ];
+    let controllers: Vec<String> = {
+        let mut c: Vec<String> = Vec::new();
+        for r in rows {
+            if !c.contains(&r.run.controller) {
+                c.push(r.run.controller.clone());
+            }
+        }
+        c
+    };
+    let mut n = 0;
+    for (k, metric) in columns.iter().enumerate() {
+        let groups = sweep::groups(rows, k);
+        let stats: Vec<(String, usize, [f64; 6])> = groups
+            .iter()
+            .filter_map(|((c, u), vs)| {
+                let mut v: Vec<f64> = vs.iter().copied().filter(|x| x.is_finite()).collect();
+                if v.is_empty() {
+                    return None;
+                }
+                v.sort_by(f64::total_cmp);
+                let q = |p| sweep::quantile(&v, p);
+                let ci = controllers.iter().position(|x| x == c).unwrap_or(0);
+                Some((
+                    format!("{c} {u}%"),
+                    ci,
+                    [v[0], q(0.25), q(0.5), q(0.75), v[v.len() - 1], q(0.95)],
+                ))
+            })
+            .collect();
+        if stats.is_empty() {
+            continue;
+        }
+        let lo = stats.iter().map(|s| s.2[0]).fold(f64::INFINITY, f64::min);
+        let hi = stats
+            .iter()
+            .map(|s| s.2[4])
+            .fold(f64::NEG_INFINITY, f64::max);
+        let pad = ((hi - lo) * 0.08).max(hi.abs() * 1e-6).max(1e-12);
+        let mut svg = String::new();
+        {
+            let width = (160 + 90 * stats.len() as u32).max(500);
+            let root = SVGBackend::with_string(&mut svg, (width, 480)).into_drawing_area();
+            root.fill(&WHITE)?;
+            let mut chart = ChartBuilder::on(&root)
+                .caption(metric.as_str(), ("sans-serif", 20))
+                .margin(12)
+                .x_label_area_size(60)
+                .y_label_area_size(80)
+                .build_cartesian_2d(0.0..stats.len() as f64, (lo - pad)..(hi + pad))?;
+            let labels: Vec<String> = stats.iter().map(|s| s.0.clone()).collect();
+            chart
+                .configure_mesh()
+                .disable_x_mesh()
+                .x_labels(stats.len() * 2 + 1)
+                .x_label_formatter(&|x| {
+                    let i = x.floor() as usize;
+                    if (x - i as f64 - 0.5).abs() < 0.01 {
+                        labels.get(i).cloned().unwrap_or_default()
+                    } else {
+                        String::new()
+                    }
+                })
+                .y_desc(metric.as_str())
+                .draw()?;
+            for (i, (_, ci, [min, q1, med, q3, max, p95])) in stats.iter().enumerate() {
+                let c = colours[ci % colours.len()];
+                let x = i as f64 + 0.5;
+                let (l, r) = (x - 0.3, x + 0.3);
+                chart.draw_series([Rectangle::new([(l, *q1), (r, *q3)], c.mix(0.35).filled())])?;
+                chart.draw_series([Rectangle::new([(l, *q1), (r, *q3)], c.stroke_width(2))])?;
+                chart.draw_series([PathElement::new(
+                    vec![(l, *med), (r, *med)],
+                    BLACK.stroke_width(2),
+                )])?;
+                chart.draw_series([
+                    PathElement::new(vec![(x, *q3), (x, *max)], c),
+                    PathElement::new(vec![(x, *q1), (x, *min)], c),
+                    PathElement::new(vec![(x - 0.1, *max), (x + 0.1, *max)], c),
+                    PathElement::new(vec![(x - 0.1, *min), (x + 0.1, *min)], c),
+                ])?;
+                chart.draw_series([Circle::new((x, *p95), 4, BLACK.filled())])?;
+            }
+            root.present()?;
+        }
+        write_atomic(&dir.join(format!("{metric}.svg")), svg.as_bytes())?;
+        n += 1;
+    }
+    Ok(n)
+}
+
+/// Results, summary and plots of a complete sweep into `dir`.
+fn write_all(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<(PathBuf, usize)> {
+    write_atomic(&dir.join("results.csv"), &results_csv(columns, rows)?)?;
+    let summary = sweep::summary(rows, columns);
+    write_atomic(&dir.join("summary.csv"), &summary_csv(&summary)?)?;
+    let plots = box_plots(&dir.join("plots"), columns, rows)?;
+    Ok((dir.to_path_buf(), plots))
+}
+
+/// Run `fathom sweep`.
+pub fn run(args: &SweepArgs) -> Result<(), Failure> {
+    let (_, mut scene) = load_scene(&args.scene)?;
+    if let Some(d) = args.duration {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(bad_input(format!("--duration must be > 0 s, got {d}")));
+        }
+        scene.simulation.duration = d;
+    }
+    if args.seeds == 0 {
+        return Err(bad_input("--seeds must be at least 1"));
+    }
+    if let Some(u) = args
+        .uncertainty
+        .iter()
+        .find(|u| !(u.is_finite() && (0.0..100.0).contains(*u)))
+    {
+        return Err(bad_input(format!(
+            "--uncertainty: each level must be in [0, 100) %, got {u}"
+        )));
+    }
+    if args.threads == Some(0) {
+        return Err(bad_input("--threads must be at least 1"));
+    }
+    let names: Vec<String> = scene.controllers.iter().map(|c| c.name.clone()).collect();
+    let controllers = if args.controllers.is_empty() {
+        names.clone()
+    } else {
+        for c in &args.controllers {
+            if !names.contains(c) {
+                return Err(bad_input(format!(
+                    "--controllers: the scene {} has no controller set `{c}`; it has {}",
+                    args.scene.display(),
+                    names.join(", ")
+                )));
+            }
+        }
+        args.controllers.clone()
+    };
+    let shard = match &args.shard {
+        Some(s) => Some(parse_shard(s)?),
+        None => None,
+    };
+    let plan = SweepPlan {
+        controllers,
+        uncertainty: args.uncertainty.clone(),
+        seeds: args.seeds,
+        first_seed: args.first_seed,
+    };
+    let runs = plan.shard(shard.unwrap_or(Shard::ALL));
+    let dir = args
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out/sweep").join(&scene.name));
+    // Check the scene builds before starting many runs (errors name the scene key).
+    if let Some(first) = runs.first() {
+        let s = sweep::run_scene(&scene, first).map_err(Failure::run)?;
+        let (source, _) = load_scene(&args.scene)?;
+        crate::run::build(&source, &s)?;
+    }
+
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed));
+    }
+    let bar = if args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let b = indicatif::ProgressBar::new(runs.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} sweep [{bar:40}] {pos}/{len} runs ({eta})",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    };
+    let started = Instant::now();
+    let rows =
+        sweep::sweep(&scene, &runs, args.threads, &stop, &|| bar.inc(1)).map_err(Failure::run)?;
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+    if stop.load(Ordering::Relaxed) {
+        return Err(Failure::run(anyhow::anyhow!(
+            "interrupted: no results written (a sweep's files are written only when it is complete)"
+        )));
+    }
+    let columns = sweep::metric_columns(&scene);
+    let failed = rows.iter().filter(|r| !r.failure.is_empty()).count();
+    match shard {
+        Some(s) if s.count > 1 => {
+            let path = dir.join(format!("results.shard-{}-of-{}.csv", s.index, s.count));
+            write_atomic(&path, &results_csv(&columns, &rows).map_err(Failure::run)?)
+                .map_err(Failure::run)?;
+            if !args.quiet {
+                println!(
+                    "{}: shard {}/{}: {} runs in {wall:.1} s ({failed} stopped early); wrote {}",
+                    scene.name,
+                    s.index,
+                    s.count,
+                    rows.len(),
+                    path.display()
+                );
+            }
+        }
+        _ => {
+            let (dir, plots) = write_all(&dir, &columns, &rows).map_err(Failure::run)?;
+            if !args.quiet {
+                println!(
+                    "{}: {} runs of {} s in {wall:.1} s ({failed} stopped early); wrote {}/results.csv, summary.csv and {plots} box plots in plots/",
+                    scene.name,
+                    rows.len(),
+                    scene.simulation.duration,
+                    dir.display()
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Run `fathom merge`.
+pub fn merge(args: &MergeArgs) -> Result<(), Failure> {
+    let mut columns: Option<Vec<String>> = None;
+    let mut shards = Vec::new();
+    for p in &args.shards {
+        let (cols, rows) = read_results(p)?;
+        match &columns {
+            Some(c) if *c != cols => {
+                return Err(bad_input(format!(
+                    "{}: its metric columns differ from {}'s: the shards come from different scenes",
+                    p.display(),
+                    args.shards[0].display()
+                )));
+            }
+            _ => columns = Some(cols),
+        }
+        shards.push(rows);
+    }
+    let columns = columns.unwrap_or_default();
+    let rows = sweep::merge(shards).map_err(|e| bad_input(e.to_string()))?;
+    let (dir, plots) = write_all(&args.output, &columns, &rows)
+        .with_context(|| format!("writing into {}", args.output.display()))
+        .map_err(Failure::run)?;
+    println!(
+        "merged {} shards, {} runs; wrote {}/results.csv, summary.csv and {plots} box plots",
+        args.shards.len(),
+        rows.len(),
+        dir.display()
+    );
+    Ok(())
+}

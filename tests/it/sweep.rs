@@ -1,0 +1,83 @@
+//! `fathom sweep` and `fathom merge` as a batch engine uses them: shards merged give the
+//! same files as the sweep run whole.
+
+use crate::{fathom, repo, run, scratch, stderr};
+
+const SCENE: &str = "scenes/missions/paper_full_vehicle.toml";
+
+fn sweep(dir: &std::path::Path, extra: &[&str]) {
+    let out = run(fathom()
+        .args([
+            "sweep",
+            SCENE,
+            "--seeds",
+            "2",
+            "--uncertainty",
+            "0,40",
+            "--duration",
+            "30",
+        ])
+        .args(["--controllers", "ude-smc,pid", "--quiet", "-o"])
+        .arg(dir)
+        .args(extra)
+        .current_dir(repo()));
+    assert!(out.status.success(), "{}", stderr(&out));
+}
+
+#[test]
+fn shards_merge_into_the_files_of_the_whole_sweep() {
+    let dir = scratch("sweep");
+    let whole = dir.join("whole");
+    sweep(&whole, &["--threads", "1"]);
+    let parts = dir.join("parts");
+    for i in 0..3 {
+        sweep(&parts, &["--shard", &format!("{i}/3"), "--threads", "2"]);
+    }
+    let merged = dir.join("merged");
+    let out = run(fathom()
+        .args(["merge", "-o"])
+        .arg(&merged)
+        .args((0..3).map(|i| parts.join(format!("results.shard-{i}-of-3.csv")))));
+    assert!(out.status.success(), "{}", stderr(&out));
+    for f in ["results.csv", "summary.csv", "plots/diving_iae.svg"] {
+        let a = std::fs::read(whole.join(f)).expect("whole");
+        let b = std::fs::read(merged.join(f)).expect("merged");
+        assert!(
+            a == b,
+            "{f} differs between the whole sweep and the merged shards"
+        );
+    }
+    let results = std::fs::read_to_string(whole.join("results.csv")).expect("results");
+    assert_eq!(
+        results.lines().count(),
+        1 + 2 * 2 * 2,
+        "a header and one row per run"
+    );
+    // A missing shard is reported, not merged.
+    let out = run(fathom()
+        .args(["merge", "-o"])
+        .arg(dir.join("bad"))
+        .arg(parts.join("results.shard-0-of-3.csv"))
+        .arg(parts.join("results.shard-2-of-3.csv")));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("run 1 is missing"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn a_bad_shard_or_controller_is_bad_input() {
+    for args in [
+        vec!["--shard", "3/3"],
+        vec!["--controllers", "lqr"],
+        vec!["--uncertainty", "120"],
+    ] {
+        let out = run(fathom()
+            .args(["sweep", SCENE, "--seeds", "1", "--quiet"])
+            .args(&args)
+            .current_dir(repo()));
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+    }
+}
