@@ -206,6 +206,12 @@ pub enum ReferenceKind {
     /// Piecewise linear through `(times[i], values[i])`, held before the first and after
     /// the last point.
     Piecewise,
+    /// Steering: the heading to follow the path through `waypoints` by lookahead-based
+    /// line-of-sight guidance.
+    Waypoints,
+    /// Diving: hold the altitude `value` (m) above the seabed measured by the altimeter
+    /// `sensor` (terrain following).
+    Altitude,
 }
 
 /// A reference signal, passed through the plane's prefilter.
@@ -229,6 +235,15 @@ pub struct Reference {
     pub offset_deg: Option<f64>,
     /// Bandwidth of the fourth-order prefilter (rad/s).
     pub prefilter_omega: Option<f64>,
+    /// `waypoints`: the path's points `[north, east]` (m).
+    #[serde(default)]
+    pub waypoints: Vec<[f64; 2]>,
+    /// `waypoints`: lookahead distance (m); default twice the hull length.
+    pub lookahead: Option<f64>,
+    /// `waypoints`: radius of acceptance around each waypoint (m); default the lookahead.
+    pub acceptance: Option<f64>,
+    /// `altitude`: the altimeter's name; default the first altimeter of the world.
+    pub sensor: Option<String>,
 }
 
 impl Reference {
@@ -253,6 +268,8 @@ impl Reference {
                 };
                 piecewise_linear(&self.times, &v, t)
             }
+            // Set from the vehicle's state by the runner's guidance, not from time.
+            ReferenceKind::Waypoints | ReferenceKind::Altitude => f64::NAN,
             ReferenceKind::Sine => {
                 let a = deg(self.amplitude, self.amplitude_deg);
                 let o = deg(self.offset, self.offset_deg);
@@ -670,6 +687,10 @@ mod tests {
             offset: None,
             offset_deg: None,
             prefilter_omega: None,
+            waypoints: vec![],
+            lookahead: None,
+            acceptance: None,
+            sensor: None,
         };
         for (t, want) in [
             (0.0, 5.0),

@@ -126,7 +126,49 @@ pub(crate) fn validate(s: &Scene) -> Check {
         ("diving", &s.reference.diving),
     ] {
         if let Some(r) = r {
-            reference(&format!("reference.{name}"), r)?;
+            let key = format!("reference.{name}");
+            reference(&key, r)?;
+            let (needs, plane) = match r.kind {
+                ReferenceKind::Waypoints => ("a waypoint path", "steering"),
+                ReferenceKind::Altitude => ("an altitude reference", "diving"),
+                _ => continue,
+            };
+            if name != plane {
+                return Err((
+                    format!("{key}.kind"),
+                    format!("{needs} is for {plane} only"),
+                ));
+            }
+            if s.plant.kind == PlantKind::Linear {
+                return Err((
+                    format!("{key}.kind"),
+                    format!("{needs} needs the nonlinear plant (a position and a seabed)"),
+                ));
+            }
+            if r.kind == ReferenceKind::Altitude {
+                let altimeters: Vec<&str> = s
+                    .world
+                    .iter()
+                    .flat_map(|w| &w.sensors)
+                    .filter(|c| c.kind == crate::SensorKind::Altimeter)
+                    .map(|c| c.name.as_str())
+                    .collect();
+                let found = match &r.sensor {
+                    Some(n) => altimeters.contains(&n.as_str()),
+                    None => !altimeters.is_empty(),
+                };
+                if !found {
+                    return Err((
+                        format!("{key}.sensor"),
+                        match &r.sensor {
+                            Some(n) => format!("no altimeter named `{n}` in [[world.sensor]]"),
+                            None => {
+                                "terrain following needs an altimeter in [[world.sensor]]".into()
+                            }
+                        },
+                    ));
+                }
+            }
         }
     }
     let env = &s.environment;
@@ -583,6 +625,47 @@ fn reference(path: &str, r: &Reference) -> Check {
             }
             times(&format!("{path}.times"), &r.times)?;
         }
+        ReferenceKind::Waypoints => {
+            if r.waypoints.len() < 2 {
+                return Err((
+                    format!("{path}.waypoints"),
+                    format!(
+                        "a path needs at least 2 waypoints, got {}",
+                        r.waypoints.len()
+                    ),
+                ));
+            }
+            if r.waypoints.iter().flatten().any(|v| !v.is_finite()) {
+                return Err((
+                    format!("{path}.waypoints"),
+                    "every waypoint must be finite".into(),
+                ));
+            }
+            if let Some(i) = r
+                .waypoints
+                .windows(2)
+                .position(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]) <= 0.0)
+            {
+                return Err((
+                    format!("{path}.waypoints"),
+                    format!("waypoints {} and {} are the same point", i + 1, i + 2),
+                ));
+            }
+            for (k, v) in [("lookahead", r.lookahead), ("acceptance", r.acceptance)] {
+                if let Some(v) = v {
+                    positive(&format!("{path}.{k}"), v, k)?;
+                }
+            }
+        }
+        ReferenceKind::Altitude => match r.value {
+            Some(v) => positive(&format!("{path}.value"), v, "the altitude (m)")?,
+            None => {
+                return Err((
+                    format!("{path}.kind"),
+                    "an altitude reference needs `value`, the altitude above the seabed (m)".into(),
+                ));
+            }
+        },
         ReferenceKind::Sine => {
             if r.amplitude.is_some() == r.amplitude_deg.is_some() {
                 return Err((

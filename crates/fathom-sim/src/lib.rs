@@ -8,6 +8,7 @@
 
 pub mod environment;
 mod error;
+pub mod guidance;
 pub mod hull;
 pub mod metrics;
 pub mod recorder;

@@ -15,6 +15,7 @@ use nalgebra::{RowVector3, Vector3};
 
 use crate::SimError;
 use crate::environment::CurrentProcess;
+use crate::guidance::{Los, altitude_depth};
 use crate::metrics::{PlaneAccumulator, RunMetrics};
 use crate::recorder::{PlaneSample, Recorder, RunInfo, Sample, VehicleSample};
 use crate::scenario::{AnyVehicle, Scenario};
@@ -34,6 +35,16 @@ pub struct RunOutcome {
 /// Default prefilter bandwidths (rad/s): steering 0.5, diving 0.25 (docs/PAPER.md).
 const OMEGA_STEERING: f64 = 0.5;
 const OMEGA_DIVING: f64 = 0.25;
+
+/// Where a plane's raw reference comes from.
+enum Guidance {
+    /// `Reference::at(t)` (or hold the initial output when there is no reference).
+    Time,
+    /// Line-of-sight steering along waypoints.
+    Los(Los),
+    /// Terrain following: altitude (m) on the ray `ray` of the world's ranges.
+    Altitude { altitude: f64, ray: usize },
+}
 
 /// A fin schedule as a controller.
 struct OpenLoop(ControllerSpec);
@@ -73,6 +84,10 @@ struct PlaneLoop {
     surface: Option<RowVector3<f64>>,
     prefilter: Prefilter,
     reference: Option<Reference>,
+    /// Guidance that sets the reference from the state (waypoints, altitude).
+    guidance: Guidance,
+    /// The raw reference of the latest control step.
+    y_ref: f64,
     u: f64,
     u_cmd: f64,
     e: f64,
@@ -603,6 +618,40 @@ fn run_set<V: Trimmable>(
                 speed,
             )),
         };
+        let guidance = match reference.as_ref().map(|r| (r.kind, r)) {
+            Some((fathom_scene::ReferenceKind::Waypoints, r)) => {
+                let lookahead = r.lookahead.unwrap_or(2.0 * sc.hull.length());
+                Guidance::Los(Los::new(
+                    r.waypoints.clone(),
+                    lookahead,
+                    r.acceptance.unwrap_or(lookahead),
+                ))
+            }
+            Some((fathom_scene::ReferenceKind::Altitude, r)) => {
+                // The ray index of the altimeter among the world's rays.
+                let mut ray = 0;
+                let mut found = None;
+                for c in scene.world.iter().flat_map(|w| &w.sensors) {
+                    let is_it = c.kind == fathom_scene::SensorKind::Altimeter
+                        && r.sensor.as_ref().is_none_or(|n| *n == c.name);
+                    if is_it && found.is_none() {
+                        found = Some(ray);
+                    }
+                    ray += match c.kind {
+                        fathom_scene::SensorKind::Altimeter => 1,
+                        fathom_scene::SensorKind::Sonar => c.beams.unwrap_or(5),
+                    };
+                }
+                Guidance::Altitude {
+                    altitude: r.value.unwrap_or(0.0),
+                    ray: found.ok_or_else(|| SimError::Scene {
+                        key: format!("reference.{pname}.sensor"),
+                        message: "no altimeter".into(),
+                    })?,
+                }
+            }
+            _ => Guidance::Time,
+        };
         let limits = FinLimits {
             max: spec.fin_max(),
             rate: spec.fin_rate_deg.map_or(f64::INFINITY, f64::to_radians),
@@ -615,6 +664,8 @@ fn run_set<V: Trimmable>(
             surface,
             prefilter,
             reference,
+            guidance,
+            y_ref: x0[2],
             u: 0.0,
             u_cmd: 0.0,
             e: 0.0,
@@ -671,7 +722,27 @@ fn run_set<V: Trimmable>(
                     Some(s) => (s * residual)[0] / (s * l.nominal.b)[0],
                     None => l.nominal.b.dot(&residual) / l.nominal.b.norm_squared(),
                 };
-                let y_ref = l.reference.as_ref().map_or(x[2], |r| r.at(t));
+                let y_ref = match &mut l.guidance {
+                    Guidance::Time => l.reference.as_ref().map_or(x[2], |r| r.at(t)),
+                    Guidance::Los(los) => match plant.vehicle() {
+                        Some(v) => los.heading(v.eta[0], v.eta[1], v.eta[5]),
+                        None => l.y_ref,
+                    },
+                    Guidance::Altitude { altitude, ray } => {
+                        let range = world
+                            .as_ref()
+                            .and_then(|w| w.ranges().get(*ray).copied())
+                            .unwrap_or(f64::NAN);
+                        match plant.vehicle() {
+                            Some(v) => {
+                                altitude_depth(v.eta[2], v.eta[3], v.eta[4], range, *altitude)
+                                    .unwrap_or(l.y_ref)
+                            }
+                            None => l.y_ref,
+                        }
+                    }
+                };
+                l.y_ref = y_ref;
                 let e_hat = l.ctrl.signals().e_hat.unwrap_or(f64::NAN);
                 let (x_d, _) = l.prefilter.reference();
                 l.acc.add(t, x[2], y_ref, x_d[2], l.u, l.e, e_hat);
@@ -696,7 +767,7 @@ fn run_set<V: Trimmable>(
                 let ps = PlaneSample {
                     x: [x[0], x[1], x[2]],
                     x_d: [x_d[0], x_d[1], x_d[2]],
-                    y_ref: l.reference.as_ref().map_or(x[2], |r| r.at(t)),
+                    y_ref: l.y_ref,
                     u_cmd: l.u_cmd,
                     u: l.u,
                     sigma: sig.sigma.unwrap_or(f64::NAN),

@@ -5,6 +5,7 @@
 #![allow(missing_docs, reason = "tests")]
 
 mod environment;
+mod missions;
 mod paper;
 mod runner;
 mod sweep;
