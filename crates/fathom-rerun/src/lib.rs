@@ -113,6 +113,9 @@ struct RunSlots {
 /// numbers into column buffers, which go out as `send_columns` batches.
 pub struct RerunRecorder {
     rec: RecordingStream,
+    /// Column batches go to a worker thread that builds the Arrow chunks and hands them to
+    /// Rerun, so the simulation thread only pushes numbers.
+    encoder: Option<Encoder>,
     series: Vec<Buffer>,
     runs: Vec<RunSlots>,
     /// The sensors' names, beam directions (body) and maximum ranges.
@@ -158,7 +161,7 @@ impl RerunRecorder {
         let rec = rerun::RecordingStreamBuilder::new("fathom")
             .save(path)
             .map_err(backend)?;
-        Ok(Self::with_stream(rec))
+        Self::with_stream(rec)
     }
 
     /// Record into memory; `storage.drain_as_bytes()` gives the `.rrd` bytes.
@@ -166,16 +169,17 @@ impl RerunRecorder {
         let (rec, storage) = rerun::RecordingStreamBuilder::new("fathom")
             .memory()
             .map_err(backend)?;
-        Ok((Self::with_stream(rec), storage))
+        Ok((Self::with_stream(rec)?, storage))
     }
 
-    fn with_stream(rec: RecordingStream) -> Self {
-        Self {
+    fn with_stream(rec: RecordingStream) -> Result<Self, RecordError> {
+        Ok(Self {
+            encoder: Some(Encoder::spawn(rec.clone())?),
             rec,
             series: Vec::new(),
             runs: Vec::new(),
             sensors: Vec::new(),
-        }
+        })
     }
 
     /// One row: `v[..width]` at `t`. A row whose first value is not finite is dropped; a
@@ -197,14 +201,20 @@ impl RerunRecorder {
         if s.v.is_empty() {
             return Ok(());
         }
-        let rows = s.t.len();
-        let times = rerun::TimeColumn::new_duration_secs("sim_time", s.t.drain(..));
-        let columns = rerun::Scalars::new(s.v.drain(..))
-            .columns(std::iter::repeat_n(s.width, rows))
-            .map_err(backend)?;
-        self.rec
-            .send_columns(s.path.as_str(), [times], columns)
-            .map_err(backend)
+        let batch = Batch::Scalars {
+            path: s.path.clone(),
+            width: s.width,
+            t: std::mem::replace(&mut s.t, Vec::with_capacity(BATCH)),
+            v: std::mem::replace(&mut s.v, Vec::with_capacity(BATCH * s.width)),
+        };
+        self.send(batch)
+    }
+
+    fn send(&mut self, batch: Batch) -> Result<(), RecordError> {
+        match &self.encoder {
+            Some(e) => e.send(batch),
+            None => encode(&self.rec, batch),
+        }
     }
 
     /// Send the buffered vehicle poses of run `i` as `Transform3D` columns.
@@ -214,15 +224,13 @@ impl RerunRecorder {
         if p.t.is_empty() {
             return Ok(());
         }
-        let times = rerun::TimeColumn::new_duration_secs("sim_time", p.t.drain(..));
-        let columns = rerun::Transform3D::update_fields()
-            .with_many_translation(p.translation.drain(..))
-            .with_many_quaternion(p.quaternion.drain(..))
-            .columns_of_unit_batches()
-            .map_err(backend)?;
-        self.rec
-            .send_columns(format!("world/{}/vehicle", run.name), [times], columns)
-            .map_err(backend)
+        let batch = Batch::Poses {
+            path: format!("world/{}/vehicle", run.name),
+            t: std::mem::take(&mut p.t),
+            translation: std::mem::take(&mut p.translation),
+            quaternion: std::mem::take(&mut p.quaternion),
+        };
+        self.send(batch)
     }
 
     fn plane(
@@ -557,7 +565,100 @@ impl Recorder for RerunRecorder {
                     .map_err(backend)?;
             }
         }
+        if let Some(e) = self.encoder.take() {
+            e.finish()?;
+        }
         self.rec.flush_blocking().map_err(backend)
+    }
+}
+
+/// A batch of columns for the encoder thread.
+enum Batch {
+    Scalars {
+        path: String,
+        width: usize,
+        t: Vec<f64>,
+        v: Vec<f64>,
+    },
+    Poses {
+        path: String,
+        t: Vec<f64>,
+        translation: Vec<[f32; 3]>,
+        quaternion: Vec<rerun::Quaternion>,
+    },
+}
+
+/// Build a batch's Arrow columns and send them on `sim_time`.
+fn encode(rec: &RecordingStream, batch: Batch) -> Result<(), RecordError> {
+    match batch {
+        Batch::Scalars { path, width, t, v } => {
+            let rows = t.len();
+            let times = rerun::TimeColumn::new_duration_secs("sim_time", t);
+            let columns = rerun::Scalars::new(v)
+                .columns(std::iter::repeat_n(width, rows))
+                .map_err(backend)?;
+            rec.send_columns(path, [times], columns).map_err(backend)
+        }
+        Batch::Poses {
+            path,
+            t,
+            translation,
+            quaternion,
+        } => {
+            let times = rerun::TimeColumn::new_duration_secs("sim_time", t);
+            let columns = rerun::Transform3D::update_fields()
+                .with_many_translation(translation)
+                .with_many_quaternion(quaternion)
+                .columns_of_unit_batches()
+                .map_err(backend)?;
+            rec.send_columns(path, [times], columns).map_err(backend)
+        }
+    }
+}
+
+/// The worker thread that encodes column batches (a bounded queue, so memory stays small
+/// when the simulation outruns it). The first error is kept and reported at the end.
+struct Encoder {
+    tx: std::sync::mpsc::SyncSender<Batch>,
+    handle: std::thread::JoinHandle<Result<(), RecordError>>,
+}
+
+impl Encoder {
+    fn spawn(rec: RecordingStream) -> Result<Self, RecordError> {
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Batch>(64);
+        let handle = std::thread::Builder::new()
+            .name("fathom-rerun-encoder".into())
+            .spawn(move || {
+                let mut first = Ok(());
+                for batch in rx {
+                    if let Err(e) = encode(&rec, batch)
+                        && first.is_ok()
+                    {
+                        first = Err(e);
+                    }
+                }
+                first
+            })
+            .map_err(|e| RecordError::Io {
+                what: "Rerun encoder thread",
+                source: e,
+            })?;
+        Ok(Self { tx, handle })
+    }
+
+    fn send(&self, batch: Batch) -> Result<(), RecordError> {
+        self.tx.send(batch).map_err(|_| RecordError::Backend {
+            what: "Rerun recording",
+            source: "the encoder thread stopped".into(),
+        })
+    }
+
+    fn finish(self) -> Result<(), RecordError> {
+        drop(self.tx);
+        self.handle.join().map_err(|_| RecordError::Backend {
+            what: "Rerun recording",
+            source: "the encoder thread panicked".into(),
+        })?
     }
 }
 
