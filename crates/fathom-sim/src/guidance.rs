@@ -1,6 +1,6 @@
 //! Guidance: references that follow from the vehicle's state rather than from time.
 //!
-//! - Waypoints: lookahead-based line-of-sight steering, [Fossen2021] Sec. 12.3.2 (Eq.
+//! - Waypoints: lookahead-based line-of-sight steering, \[Fossen2021\] Sec. 12.3.2 (Eq.
 //!   12.73-12.79): on the segment from `p_k` to `p_k+1` with path angle
 //!   `pi_p = atan2(dy, dx)`, the cross-track error `y_e = -(x - x_k) sin(pi_p) + (y - y_k)
 //!   cos(pi_p)` gives the desired course `chi_d = pi_p - atan(y_e / Delta)`, Delta the

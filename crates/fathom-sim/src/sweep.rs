@@ -85,7 +85,7 @@ impl SweepPlan {
     }
 }
 
-/// One result row: the run and its metrics, as named columns ([`Row::columns`]).
+/// One result row: the run and its metrics, as named columns ([`metric_columns`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
     /// The run.

@@ -39,7 +39,7 @@ use crate::SimError;
 use crate::environment::standard_normal;
 
 /// `eta = [x y z phi theta psi]` (NED, rad) as a rapier/parry pose: translation `[x y z]`,
-/// rotation `R_zyx(phi, theta, psi) = R_z(psi) R_y(theta) R_x(phi)` ([Fossen2021] Eq. 2.18).
+/// rotation `R_zyx(phi, theta, psi) = R_z(psi) R_y(theta) R_x(phi)` (\[Fossen2021\] Eq. 2.18).
 pub fn ned_pose(eta: &[f64; 6]) -> Pose {
     Pose::from_parts(
         Vector::new(eta[0], eta[1], eta[2]),
