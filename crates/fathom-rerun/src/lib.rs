@@ -5,7 +5,8 @@
 //! - `world` (static `ViewCoordinates::FRD`: NED is x forward/north, y right/east, z down)
 //! - `world/<controller>/vehicle`: `Transform3D` of the body (NED position, attitude) and,
 //!   static, the hull mesh (a body of revolution of the vehicle's length and diameter)
-//! - `world/<controller>/trajectory`: the path travelled (a line strip, logged at the end)
+//! - `world/<controller>/trajectory`: the path travelled (a line strip in the run's colour,
+//!   logged at the end); `world/reference`: a waypoint path, when the scene follows one
 //! - `plots/<plane>/<quantity>/<controller>` for plane `steering` (v, r, psi, delta_r,
 //!   sigma) and `diving` (q, theta, z, delta_s, sigma); the output entity holds two values
 //!   per row, the output and its prefiltered reference (`[psi, psi_d]`, `[z, z_d]`), the raw
@@ -105,6 +106,8 @@ struct RunSlots {
     poses: Poses,
     trajectory: Vec<[f32; 3]>,
     last_traj_t: f64,
+    /// The run's colour in every view.
+    colour: [u8; 3],
 }
 
 /// Records a run into a Rerun stream (a file, or memory for tests).
@@ -379,6 +382,28 @@ impl Recorder for RerunRecorder {
                 .log_static("world", &rerun::ViewCoordinates::FRD())
                 .map_err(backend)?;
         }
+        if info.reference_path.len() >= 2 {
+            let path: Vec<[f32; 3]> = info
+                .reference_path
+                .iter()
+                .map(|p| p.map(|c| c as f32))
+                .collect();
+            self.rec
+                .log_static(
+                    "world/reference",
+                    &rerun::LineStrips3D::new([path.clone()])
+                        .with_colors([rerun::Color::from_rgb(200, 200, 200)]),
+                )
+                .map_err(backend)?;
+            self.rec
+                .log_static(
+                    "world/reference/waypoints",
+                    &rerun::Points3D::new(path)
+                        .with_radii([0.8])
+                        .with_colors([rerun::Color::from_rgb(230, 230, 230)]),
+                )
+                .map_err(backend)?;
+        }
         if let Some(w) = &info.world {
             for (name, (v, t)) in &w.meshes {
                 let (path, colour) = if name == "seabed" {
@@ -428,6 +453,7 @@ impl Recorder for RerunRecorder {
                 poses: Poses::default(),
                 trajectory: Vec::new(),
                 last_traj_t: f64::NEG_INFINITY,
+                colour: [r, g, b],
             };
             for (pi, (plane, used)) in PLANES.iter().zip([info.steering, info.diving]).enumerate() {
                 if !used {
@@ -560,7 +586,9 @@ impl Recorder for RerunRecorder {
                 self.rec
                     .log_static(
                         format!("world/{}/trajectory", run.name),
-                        &rerun::LineStrips3D::new([run.trajectory.clone()]),
+                        &rerun::LineStrips3D::new([run.trajectory.clone()]).with_colors([
+                            rerun::Color::from_rgb(run.colour[0], run.colour[1], run.colour[2]),
+                        ]),
                     )
                     .map_err(backend)?;
             }

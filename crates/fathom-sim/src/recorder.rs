@@ -66,6 +66,9 @@ pub struct RunInfo {
     pub hull: crate::world::Mesh,
     /// The world's static geometry and sensors, when the scene has a world.
     pub world: Option<crate::world::WorldGeometry>,
+    /// The reference path in NED (m): the steering waypoints at the depth reference (or
+    /// the initial depth); empty when the scene follows none.
+    pub reference_path: Vec<[f64; 3]>,
     /// The controller sets, in order.
     pub runs: Vec<String>,
     /// Which planes are logged.

@@ -392,11 +392,24 @@ pub fn run(
         (Some(w), false) => Some(World::new(w, hull_shape.clone())?.geometry().clone()),
         _ => None,
     };
+    let reference_path = match &scene.reference.steering {
+        Some(r) if r.kind == fathom_scene::ReferenceKind::Waypoints && !linear => {
+            let z = scene
+                .reference
+                .diving
+                .as_ref()
+                .filter(|d| d.kind == fathom_scene::ReferenceKind::Constant)
+                .map_or(scene.vehicle.initial.z.unwrap_or(0.0), |d| d.at(0.0));
+            r.waypoints.iter().map(|w| [w[0], w[1], z]).collect()
+        }
+        _ => Vec::new(),
+    };
     let info = RunInfo {
         scene: scene.name.clone(),
         vehicle: name,
         hull,
         world,
+        reference_path,
         runs: scene.controllers.iter().map(|c| c.name.clone()).collect(),
         steering: planes_used(Plane::Steering),
         diving: planes_used(Plane::Diving),
