@@ -113,6 +113,14 @@ fn summary_line(m: &RunMetrics) -> String {
             ));
         }
     }
+    if let Some(c) = m.collisions.first() {
+        parts.push(format!(
+            "{} contact(s), the first with `{}` at t = {:.2} s",
+            m.collisions.len(),
+            c.object,
+            c.t
+        ));
+    }
     parts.join("  ")
 }
 
