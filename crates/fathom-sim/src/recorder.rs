@@ -62,7 +62,8 @@ pub struct RunInfo {
     pub scene: String,
     /// Vehicle name (`nps-auv2`, `remus100`).
     pub vehicle: &'static str,
-    /// The hull as a triangle mesh in body axes: the parry shape used for contacts.
+    /// The hull as a triangle mesh in body axes: the parry shape used for contacts (empty
+    /// for a linear plant).
     pub hull: crate::world::Mesh,
     /// The world's static geometry and sensors, when the scene has a world.
     pub world: Option<crate::world::WorldGeometry>,

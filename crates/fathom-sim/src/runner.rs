@@ -384,13 +384,21 @@ pub fn run(
         AnyVehicle::NpsAuv2(_) => "nps-auv2",
         AnyVehicle::Remus100(_) => "remus100",
     };
-    let hull_shape = sc.hull.shape();
-    let (v, t) = hull_shape.to_trimesh();
-    let hull = (v.iter().map(|p| [p.x, p.y, p.z]).collect(), t);
-    // Built once here for its geometry; each run builds its own (contact and sensor state).
-    let world = match (&scene.world, linear) {
-        (Some(w), false) => Some(World::new(w, hull_shape.clone())?.geometry().clone()),
-        _ => None,
+    // The hull mesh and the world's geometry are for recorders only (the convex hull takes
+    // milliseconds, which a sweep of many runs without recorders does not pay).
+    let drawn = !linear && !recorders.is_empty();
+    let (hull, world) = if drawn {
+        let hull_shape = sc.hull.shape();
+        let (v, t) = hull_shape.to_trimesh();
+        let hull = (v.iter().map(|p| [p.x, p.y, p.z]).collect(), t);
+        // Built here for its geometry; each run builds its own (contact and sensor state).
+        let world = match &scene.world {
+            Some(w) => Some(World::new(w, hull_shape)?.geometry().clone()),
+            None => None,
+        };
+        (hull, world)
+    } else {
+        ((Vec::new(), Vec::new()), None)
     };
     let reference_path = match &scene.reference.steering {
         Some(r) if r.kind == fathom_scene::ReferenceKind::Waypoints && !linear => {
