@@ -47,14 +47,37 @@ fn benches(c: &mut Criterion) {
     let path = std::env::temp_dir().join(format!("fathom-bench-{}.rrd", std::process::id()));
     let mut g = c.benchmark_group("diving_2000s");
     g.sample_size(20);
+    let none = || fathom_sim::run(&sc, &mut [], &stop, &mut |_, _| {}).expect("run");
+    let file = || {
+        let mut rr = RerunRecorder::to_file(&path).expect("sink");
+        let mut recs: [&mut dyn Recorder; 1] = [&mut rr];
+        fathom_sim::run(&sc, &mut recs, &stop, &mut |_, _| {}).expect("run")
+    };
+    // The two are interleaved, one timed and the other not, so that both see the same
+    // machine: this VM's speed drifts by 2x within an hour, which a sequential comparison
+    // mistakes for the recorder's cost.
     g.bench_function("no_recorder", |b| {
-        b.iter(|| fathom_sim::run(&sc, &mut [], &stop, &mut |_, _| {}).expect("run"));
+        b.iter_custom(|iters| {
+            let mut total = std::time::Duration::ZERO;
+            for _ in 0..iters {
+                let t = std::time::Instant::now();
+                std::hint::black_box(none());
+                total += t.elapsed();
+                std::hint::black_box(file());
+            }
+            total
+        });
     });
     g.bench_function("rerun_file_20hz", |b| {
-        b.iter(|| {
-            let mut rr = RerunRecorder::to_file(&path).expect("sink");
-            let mut recs: [&mut dyn Recorder; 1] = [&mut rr];
-            fathom_sim::run(&sc, &mut recs, &stop, &mut |_, _| {}).expect("run")
+        b.iter_custom(|iters| {
+            let mut total = std::time::Duration::ZERO;
+            for _ in 0..iters {
+                std::hint::black_box(none());
+                let t = std::time::Instant::now();
+                std::hint::black_box(file());
+                total += t.elapsed();
+            }
+            total
         });
     });
     g.bench_function("rerun_memory_20hz", |b| {

@@ -8,7 +8,8 @@
 //! - `world/<controller>/trajectory`: the path travelled (a line strip in the run's colour,
 //!   logged at the end); `world/reference`: a waypoint path, when the scene follows one
 //! - `plots/<plane>/<quantity>/<controller>` for plane `steering` (v, r, psi, delta_r,
-//!   sigma) and `diving` (q, theta, z, delta_s, sigma); the output entity holds two values
+//!   sigma) and `diving` (q, theta, z, delta_s, sigma; v and theta, which the paper does not
+//!   plot, on every fourth sample); the output entity holds two values
 //!   per row, the output and its prefiltered reference (`[psi, psi_d]`, `[z, z_d]`), the raw
 //!   reference is `plots/<plane>/<psi|z>/reference`, and
 //!   `plots/<plane>/uncertainty/<controller>` holds `[e, e_hat]` (the true lumped
@@ -30,6 +31,12 @@ use rerun::blueprint::{
 
 /// Rows per series (and per vehicle pose column) sent in one `send_columns` batch.
 const BATCH: usize = 4096;
+
+/// v (steering) and theta (diving), which the seed paper does not plot, are kept on every
+/// fourth sample (5 Hz at the default 20 Hz): both move on time scales of seconds, and
+/// each row of a Rerun series costs the same whatever its value (docs/PERFORMANCE.md).
+/// The CSV keeps them at the full rate.
+const AUX_EVERY: u64 = 4;
 
 /// The series of one plane, in the order [`RerunRecorder::plane`] fills them.
 const PLANE_SERIES: usize = 7;
@@ -108,6 +115,8 @@ struct RunSlots {
     last_traj_t: f64,
     /// The run's colour in every view.
     colour: [u8; 3],
+    /// Samples recorded so far.
+    samples: u64,
 }
 
 /// Records a run into a Rerun stream (a file, or memory for tests).
@@ -236,10 +245,13 @@ impl RerunRecorder {
         self.send(batch)
     }
 
+    /// One plane's rows. `aux` is the state the paper does not plot (steering: v, 0;
+    /// diving: theta, 1), kept on every [`AUX_EVERY`]-th sample only.
     fn plane(
         &mut self,
         base: usize,
         first_run: bool,
+        aux: (usize, bool),
         t: f64,
         p: &PlaneSample,
     ) -> Result<(), RecordError> {
@@ -254,7 +266,7 @@ impl RerunRecorder {
         ];
         for (k, v) in rows.into_iter().enumerate() {
             // The raw reference is the same for every run: logged once.
-            if k == 3 && !first_run {
+            if (k == 3 && !first_run) || (k == aux.0 && !aux.1) {
                 continue;
             }
             self.push(base + k, t, &v)?;
@@ -454,6 +466,7 @@ impl Recorder for RerunRecorder {
                 trajectory: Vec::new(),
                 last_traj_t: f64::NEG_INFINITY,
                 colour: [r, g, b],
+                samples: 0,
             };
             for (pi, (plane, used)) in PLANES.iter().zip([info.steering, info.diving]).enumerate() {
                 if !used {
@@ -530,9 +543,11 @@ impl Recorder for RerunRecorder {
         let Some(i) = self.runs.iter().position(|r| r.name == run) else {
             return Ok(());
         };
+        let keep_aux = self.runs[i].samples.is_multiple_of(AUX_EVERY);
+        self.runs[i].samples += 1;
         for (pi, p) in [&s.steering, &s.diving].into_iter().enumerate() {
             if let (Some(p), Some(base)) = (p, self.runs[i].planes[pi]) {
-                self.plane(base, i == 0, s.t, p)?;
+                self.plane(base, i == 0, (1 - pi, keep_aux), s.t, p)?;
             }
         }
         if let (Some(base), false) = (self.runs[i].sensors, s.ranges.is_empty()) {
