@@ -9,10 +9,12 @@ use fathom_sim::scenario::AnyVehicle;
 use crate::failure::Failure;
 use crate::vehicle::VehicleKind;
 
-/// Compare the hull shape (a Myring body of revolution, the parry convex hull used for
-/// contacts) with the model: rho g V against the buoyancy, the inertia of the hull as a
-/// uniform solid of the model's mass against the model's. Prints a warning for each that
-/// differs by more than its margin (buoyancy 10 %, inertia 30 %); exit code 0 either way.
+/// Compare the hull's volume and inertia with the model's buoyancy and inertia.
+///
+/// The hull is a Myring body of revolution, the parry convex hull used for contacts
+/// (docs/WORLD.md): rho g V against the buoyancy, the inertia of the hull as a uniform solid
+/// of the model's mass against the model's. Prints a warning for each that differs by more
+/// than its margin (buoyancy 10 %, inertia 30 %); exit code 0 either way.
 #[derive(Debug, Args)]
 #[command(
     after_help = "Examples:\n  fathom check-vehicle --vehicle remus100\n  fathom check-vehicle --vehicle nps-auv2 --json"
