@@ -113,6 +113,12 @@ fn summary_line(m: &RunMetrics) -> String {
             ));
         }
     }
+    if let Some(c) = m.cross_track {
+        parts.push(format!(
+            "cross-track RMS {:.2} m, max {:.2} m",
+            c.rms, c.max
+        ));
+    }
     if let Some(c) = m.collisions.first() {
         parts.push(format!(
             "{} contact(s), the first with `{}` at t = {:.2} s",

@@ -49,6 +49,18 @@ pub struct RunMetrics {
     pub simulated_secs: f64,
     /// Contacts with the seabed or obstacles, in time order (each when it began).
     pub collisions: Vec<crate::world::Contact>,
+    /// Waypoint following: the cross-track error from the path (none without waypoints).
+    pub cross_track: Option<CrossTrack>,
+}
+
+/// The cross-track error of a line-of-sight run, sampled once per control period over the
+/// whole run (m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CrossTrack {
+    /// RMS (m).
+    pub rms: f64,
+    /// Largest magnitude (m).
+    pub max: f64,
 }
 
 #[derive(Debug, Clone)]

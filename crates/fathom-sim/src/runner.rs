@@ -16,7 +16,7 @@ use nalgebra::{RowVector3, Vector3};
 use crate::SimError;
 use crate::environment::CurrentProcess;
 use crate::guidance::{Los, altitude_depth};
-use crate::metrics::{PlaneAccumulator, RunMetrics};
+use crate::metrics::{CrossTrack, PlaneAccumulator, RunMetrics};
 use crate::recorder::{PlaneSample, Recorder, RunInfo, Sample, VehicleSample};
 use crate::scenario::{AnyVehicle, Scenario};
 use crate::world::World;
@@ -601,6 +601,9 @@ fn run_set<V: Trimmable>(
         _ => None,
     };
     let mut collisions = Vec::new();
+    // Line-of-sight runs: sum of squares, largest magnitude and count of the cross-track
+    // error (m), once per control period.
+    let mut cross_track = (0.0, 0.0f64, 0u64);
 
     // The plane loops.
     let mut loops: Vec<PlaneLoop> = Vec::new();
@@ -746,7 +749,14 @@ fn run_set<V: Trimmable>(
                 let y_ref = match &mut l.guidance {
                     Guidance::Time => l.reference.as_ref().map_or(x[2], |r| r.at(t)),
                     Guidance::Los(los) => match plant.vehicle() {
-                        Some(v) => los.heading(v.eta[0], v.eta[1], v.eta[5]),
+                        Some(v) => {
+                            let psi_d = los.heading(v.eta[0], v.eta[1], v.eta[5]);
+                            let e = los.cross_track(v.eta[0], v.eta[1]);
+                            cross_track.0 += e * e;
+                            cross_track.1 = cross_track.1.max(e.abs());
+                            cross_track.2 += 1;
+                            psi_d
+                        }
                         None => l.y_ref,
                     },
                     Guidance::Altitude { altitude, ray } => {
@@ -894,6 +904,10 @@ fn run_set<V: Trimmable>(
         diving: None,
         simulated_secs: t_end,
         collisions,
+        cross_track: (cross_track.2 > 0).then(|| CrossTrack {
+            rms: (cross_track.0 / cross_track.2 as f64).sqrt(),
+            max: cross_track.1,
+        }),
     };
     for l in &loops {
         let m = Some(l.acc.finish(t_end));

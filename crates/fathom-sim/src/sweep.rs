@@ -96,14 +96,19 @@ pub struct Row {
     pub values: Vec<f64>,
 }
 
-/// The metric columns of a scene's runs: `simulated_secs`, `collisions`, and per plane
-/// controlled `<plane>_<metric>` (for per-step metrics, the largest over the steps).
+/// The metric columns of a scene's runs: `simulated_secs`, `collisions`, per plane
+/// controlled `<plane>_<metric>` (for per-step metrics, the largest over the steps), and
+/// `cross_track_rms`, `cross_track_max` for a waypoint path.
 pub fn metric_columns(scene: &Scene) -> Vec<String> {
     let mut cols = vec!["simulated_secs".to_owned(), "collisions".to_owned()];
     for plane in planes(scene) {
         for m in PLANE_METRICS {
             cols.push(format!("{plane}_{m}"));
         }
+    }
+    if follows_waypoints(scene) {
+        cols.push("cross_track_rms".to_owned());
+        cols.push("cross_track_max".to_owned());
     }
     cols
 }
@@ -121,6 +126,14 @@ const PLANE_METRICS: [&str; 11] = [
     "rms_e",
     "rms_e_minus_e_hat",
 ];
+
+fn follows_waypoints(scene: &Scene) -> bool {
+    scene
+        .reference
+        .steering
+        .as_ref()
+        .is_some_and(|r| r.kind == fathom_scene::ReferenceKind::Waypoints)
+}
 
 fn planes(scene: &Scene) -> Vec<&'static str> {
     let mut p = Vec::new();
@@ -243,6 +256,11 @@ pub fn run_one(base: &Scene, r: &SweepRun, stop: &AtomicBool) -> Result<Row, Sim
             m.diving.as_ref()
         };
         values.extend(plane_values(pm));
+    }
+    if follows_waypoints(base) {
+        let c = m.cross_track;
+        values.push(c.map_or(f64::NAN, |c| c.rms));
+        values.push(c.map_or(f64::NAN, |c| c.max));
     }
     Ok(Row {
         run: r.clone(),

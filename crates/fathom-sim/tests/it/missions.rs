@@ -31,6 +31,16 @@ fn line_of_sight_guidance_takes_the_vehicle_past_every_waypoint() {
                 "{run_name}: waypoint {i} passed at {closest:.1} m"
             );
         }
+        let ct = outcome
+            .metrics
+            .iter()
+            .find(|m| m.controller == run_name)
+            .and_then(|m| m.cross_track)
+            .expect("a waypoint run reports its cross-track error");
+        assert!(
+            ct.rms > 0.0 && ct.rms < ct.max && ct.max < 30.0,
+            "{run_name}: {ct:?}"
+        );
         // The last leg runs east to west at north 150 m ... it ends on the line y = 120.
         let end = track.last().expect("samples");
         assert!(
