@@ -651,29 +651,16 @@ fn run_set<V: Trimmable>(
                     r.acceptance.unwrap_or(lookahead),
                 ))
             }
-            Some((fathom_scene::ReferenceKind::Altitude, r)) => {
-                // The ray index of the altimeter among the world's rays.
-                let mut ray = 0;
-                let mut found = None;
-                for c in scene.world.iter().flat_map(|w| &w.sensors) {
-                    let is_it = c.kind == fathom_scene::SensorKind::Altimeter
-                        && r.sensor.as_ref().is_none_or(|n| *n == c.name);
-                    if is_it && found.is_none() {
-                        found = Some(ray);
-                    }
-                    ray += match c.kind {
-                        fathom_scene::SensorKind::Altimeter => 1,
-                        fathom_scene::SensorKind::Sonar => c.beams.unwrap_or(5),
-                    };
-                }
-                Guidance::Altitude {
-                    altitude: r.value.unwrap_or(0.0),
-                    ray: found.ok_or_else(|| SimError::Scene {
+            Some((fathom_scene::ReferenceKind::Altitude, r)) => Guidance::Altitude {
+                altitude: r.value.unwrap_or(0.0),
+                ray: world
+                    .as_ref()
+                    .and_then(|w| w.altimeter_ray(r.sensor.as_deref()))
+                    .ok_or_else(|| SimError::Scene {
                         key: format!("reference.{pname}.sensor"),
                         message: "no altimeter".into(),
                     })?,
-                }
-            }
+            },
             _ => Guidance::Time,
         };
         let limits = FinLimits {

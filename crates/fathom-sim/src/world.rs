@@ -178,6 +178,8 @@ pub struct Contact {
 
 /// One range sensor's rays and state.
 struct Sensor {
+    /// An altimeter (else a sonar).
+    altimeter: bool,
     /// Origin in the body frame (m).
     origin: Vector,
     /// Unit ray directions in the body frame.
@@ -427,6 +429,7 @@ impl World {
                 max_range: s.max_range,
             });
             sensors.push(Sensor {
+                altimeter: s.kind == SensorKind::Altimeter,
                 origin: Vector::new(s.position[0], s.position[1], s.position[2]),
                 directions,
                 max_range: s.max_range,
@@ -565,6 +568,18 @@ impl World {
             }
         }
         changed
+    }
+
+    /// The index in [`World::ranges`] of the altimeter `name`, or of the first altimeter.
+    pub fn altimeter_ray(&self, name: Option<&str>) -> Option<usize> {
+        let mut ray = 0;
+        for (s, g) in self.sensors.iter().zip(&self.geometry.sensors) {
+            if s.altimeter && name.is_none_or(|n| n == g.name) {
+                return Some(ray);
+            }
+            ray += s.directions.len();
+        }
+        None
     }
 
     /// The latest range of every ray, sensors in scene order (m; NaN: nothing within range).
