@@ -323,7 +323,7 @@ fn write_all(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<(Pa
 
 /// Run `fathom sweep`.
 pub fn run(args: &SweepArgs) -> Result<(), Failure> {
-    let (_, mut scene) = load_scene(&args.scene)?;
+    let (source, mut scene) = load_scene(&args.scene)?;
     if let Some(d) = args.duration {
         if !(d.is_finite() && d > 0.0) {
             return Err(bad_input(format!("--duration must be > 0 s, got {d}")));
@@ -378,7 +378,6 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     // Check the scene builds before starting many runs (errors name the scene key).
     if let Some(first) = runs.first() {
         let s = sweep::run_scene(&scene, first).map_err(Failure::run)?;
-        let (source, _) = load_scene(&args.scene)?;
         crate::run::build(&source, &s)?;
     }
 

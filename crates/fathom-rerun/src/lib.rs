@@ -278,10 +278,24 @@ impl RerunRecorder {
     /// frame, under `world/<run>/vehicle/sensors/<name>`, so the vehicle's transform places
     /// them); a beam with no return is drawn to its maximum range, dimmed.
     fn sensor_rays(&mut self, i: usize, base: usize, s: &Sample) -> Result<(), RecordError> {
+        // Lent out for the loop, which also needs `self` mutably.
+        let sensors = std::mem::take(&mut self.sensors);
+        let result = self.draw_sensors(&sensors, i, base, s);
+        self.sensors = sensors;
+        result
+    }
+
+    fn draw_sensors(
+        &mut self,
+        sensors: &[fathom_sim::world::SensorGeometry],
+        i: usize,
+        base: usize,
+        s: &Sample,
+    ) -> Result<(), RecordError> {
         let mut k = 0;
         let run = self.runs[i].name.clone();
         self.rec.set_duration_secs("sim_time", s.t);
-        for (c, sensor) in self.sensors.clone().iter().enumerate() {
+        for (c, sensor) in sensors.iter().enumerate() {
             let n = sensor.directions.len();
             let ranges = &s.ranges[k..(k + n).min(s.ranges.len())];
             k += n;

@@ -10,6 +10,20 @@ use fathom_rerun::RerunRecorder;
 use fathom_scene::SceneSource;
 use fathom_sim::{MemoryRecorder, Recorder, Scenario};
 
+/// Decode a recording with rerun's own decoder (then delete it): rows per entity path.
+fn rows_by_entity(path: &std::path::Path) -> BTreeMap<String, u64> {
+    let file = std::io::BufReader::new(std::fs::File::open(path).expect("rrd"));
+    let mut rows: BTreeMap<String, u64> = BTreeMap::new();
+    for msg in re_log_encoding::DecoderApp::decode_lazy(file) {
+        if let re_log_types::LogMsg::ArrowMsg(_, arrow) = msg.expect("decodes") {
+            let chunk = re_chunk::Chunk::from_arrow_msg(&arrow).expect("chunk");
+            *rows.entry(chunk.entity_path().to_string()).or_default() += chunk.num_rows() as u64;
+        }
+    }
+    let _ = std::fs::remove_file(path);
+    rows
+}
+
 const SCENE: &str = r#"
 name = "decode"
 [vehicle]
@@ -59,15 +73,7 @@ fn recording_decodes_with_the_expected_entities_and_rows() {
     let samples_per_run = mem.samples.iter().filter(|(r, _)| r == "pid").count() as u64;
     assert_eq!(samples_per_run, 51, "5 s at 10 Hz, both ends");
 
-    let file = std::io::BufReader::new(std::fs::File::open(&path).expect("rrd"));
-    let mut rows: BTreeMap<String, u64> = BTreeMap::new();
-    for msg in re_log_encoding::DecoderApp::decode_lazy(file) {
-        if let re_log_types::LogMsg::ArrowMsg(_, arrow) = msg.expect("decodes") {
-            let chunk = re_chunk::Chunk::from_arrow_msg(&arrow).expect("chunk");
-            *rows.entry(chunk.entity_path().to_string()).or_default() += chunk.num_rows() as u64;
-        }
-    }
-    let _ = std::fs::remove_file(&path);
+    let rows = rows_by_entity(&path);
     for run in ["ude-smc", "pid"] {
         for p in [
             format!("/plots/steering/psi/{run}"),
@@ -141,15 +147,7 @@ fn a_world_recording_holds_the_seabed_obstacles_rays_and_path() {
         let mut recs: Vec<&mut dyn Recorder> = vec![&mut rr];
         fathom_sim::run(&sc, &mut recs, &AtomicBool::new(false), &mut |_, _| {}).expect("run");
     }
-    let file = std::io::BufReader::new(std::fs::File::open(&path).expect("rrd"));
-    let mut rows: BTreeMap<String, u64> = BTreeMap::new();
-    for msg in re_log_encoding::DecoderApp::decode_lazy(file) {
-        if let re_log_types::LogMsg::ArrowMsg(_, arrow) = msg.expect("decodes") {
-            let chunk = re_chunk::Chunk::from_arrow_msg(&arrow).expect("chunk");
-            *rows.entry(chunk.entity_path().to_string()).or_default() += chunk.num_rows() as u64;
-        }
-    }
-    let _ = std::fs::remove_file(&path);
+    let rows = rows_by_entity(&path);
     for p in [
         "/world/seabed",
         "/world/obstacles/rock",

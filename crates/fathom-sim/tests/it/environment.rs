@@ -1,31 +1,12 @@
 //! Currents in a run: the vehicle drifts with the water, a varying current is the one the
 //! scene describes, and a seeded current is reproducible.
 
-use crate::{run, scene_text};
+use crate::{fixed_fins, run, scene_text};
 
+/// The fixed-fins scene from 20 m for 120 s, logged at 1 Hz, with `current` (a
+/// `current = ...` line, or nothing).
 fn open_loop(current: &str) -> String {
-    format!(
-        r#"
-name = "drift"
-[vehicle]
-model = "nps-auv2"
-initial = {{ z = 20.0 }}
-[plant]
-kind = "nonlinear"
-model = "jacobian"
-speed = 1.2
-[simulation]
-duration = 120.0
-[environment]
-{current}
-[[controller]]
-name = "fixed-fins"
-steering = {{ kind = "open-loop", times = [0.0], values = [0.0] }}
-diving = {{ kind = "open-loop", times = [0.0], values = [0.0] }}
-[output]
-log_rate = 1.0
-"#
-    )
+    fixed_fins(0.0, 120.0, 1.0, &format!("[environment]\n{current}"))
 }
 
 fn track(text: &str) -> Vec<(f64, fathom_sim::VehicleSample)> {

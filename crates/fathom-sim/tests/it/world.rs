@@ -5,32 +5,12 @@ use fathom_sim::SimError;
 use fathom_sim::hull::HullProfile;
 use fathom_sim::world::World;
 
-use crate::{run, scene_text};
+use crate::{fixed_fins, run, scene_text};
 
-/// NPS AUV II at 1.2 m/s from 20 m depth, stern plane held at `stern_deg` (+10: a dive of
-/// about 20 deg), with `world`.
+/// The fixed-fins scene with the stern plane at `stern_deg` (+10: a dive of about 20 deg),
+/// logged every step, with `world`.
 fn dive(stern_deg: f64, duration: f64, world: &str) -> String {
-    format!(
-        r#"
-name = "dive"
-[vehicle]
-model = "nps-auv2"
-initial = {{ z = 20.0 }}
-[plant]
-kind = "nonlinear"
-model = "jacobian"
-speed = 1.2
-[simulation]
-duration = {duration}
-[[controller]]
-name = "fixed"
-steering = {{ kind = "open-loop", times = [0.0], values = [0.0] }}
-diving = {{ kind = "open-loop", times = [0.0], values_deg = [{stern_deg}] }}
-[output]
-log_rate = 100.0
-{world}
-"#
-    )
+    fixed_fins(stern_deg, duration, 100.0, world)
 }
 
 #[test]
