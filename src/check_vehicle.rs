@@ -2,9 +2,9 @@
 //! inertia.
 
 use clap::Args;
-use fathom_model::{NpsAuv2, Remus100};
+use fathom_model::vehicles::VehicleVisitor;
+use fathom_model::{AnyVehicle, BuiltIn, MassProperties};
 use fathom_sim::hull::{BUOYANCY_MARGIN, HullCheck, HullProfile, INERTIA_MARGIN};
-use fathom_sim::scenario::AnyVehicle;
 
 use crate::failure::Failure;
 use crate::vehicle::VehicleKind;
@@ -21,7 +21,7 @@ use crate::vehicle::VehicleKind;
 )]
 pub struct CheckVehicleArgs {
     /// The vehicle model.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = crate::vehicle::parser())]
     vehicle: VehicleKind,
     /// Print the figures as JSON.
     #[arg(long)]
@@ -30,19 +30,15 @@ pub struct CheckVehicleArgs {
 
 /// Run `fathom check-vehicle`.
 pub fn run(args: &CheckVehicleArgs) -> Result<(), Failure> {
-    let (vehicle, profile) = match args.vehicle {
-        VehicleKind::NpsAuv2 => {
-            let v = NpsAuv2::default();
-            let p = HullProfile::nps_auv2(v.params().length, v.params().hull_width);
-            (AnyVehicle::NpsAuv2(v), p)
+    struct Outline;
+    impl VehicleVisitor for Outline {
+        type Output = (HullProfile, MassProperties);
+        fn visit<V: BuiltIn>(self, v: &V) -> Self::Output {
+            (v.hull(), v.mass_properties())
         }
-        VehicleKind::Remus100 => {
-            let v = Remus100::default();
-            let p = HullProfile::myring_remus(v.params().length, v.params().diameter);
-            (AnyVehicle::Remus100(v), p)
-        }
-    };
-    let check: HullCheck = vehicle.hull_check(&profile);
+    }
+    let (profile, mass) = AnyVehicle::default_of(args.vehicle).visit(Outline);
+    let check = HullCheck::of(&profile, &mass);
     let warnings = check.warnings();
     if args.json {
         let value = serde_json::json!({

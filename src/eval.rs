@@ -10,10 +10,8 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 
 use clap::Args;
-use fathom_model::{
-    Current, NpsAuv2, NpsAuv2Corrections, NpsAuv2Params, Remus100, Remus100Corrections,
-    Remus100Params, StateVector, Vehicle,
-};
+use fathom_model::vehicles::KindVisitor;
+use fathom_model::{BuiltIn, Current, Physics, StateVector, Vehicle};
 
 use crate::failure::{Failure, bad_input};
 use crate::vehicle::VehicleKind;
@@ -30,7 +28,7 @@ use crate::vehicle::VehicleKind;
 )]
 pub struct EvalArgs {
     /// Which vehicle model.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = crate::vehicle::parser())]
     vehicle: VehicleKind,
     /// Input CSV file, or `-` for standard input.
     #[arg(long)]
@@ -40,34 +38,34 @@ pub struct EvalArgs {
     corrected: bool,
 }
 
+/// Evaluates the CSV with the vehicle type of the kind.
+struct Eval<'a> {
+    physics: Physics,
+    label: &'a str,
+    text: &'a str,
+}
+
+impl KindVisitor for Eval<'_> {
+    type Output = Result<String, Failure>;
+    fn visit<V: BuiltIn>(self) -> Self::Output {
+        let v = V::build(V::Params::default(), &self.physics).map_err(Failure::input)?;
+        eval_csv(&v, self.label, self.text)
+    }
+}
+
 /// Run `fathom eval`.
 pub fn run(args: &EvalArgs) -> Result<(), Failure> {
     let (label, text) = read_input(&args.input)?;
-    let out = match (args.vehicle, args.corrected) {
-        (VehicleKind::NpsAuv2, false) => eval_csv(&NpsAuv2::default(), &label, &text)?,
-        (VehicleKind::NpsAuv2, true) => eval_csv(
-            &NpsAuv2::new(
-                NpsAuv2Params {
-                    eps_prop: 0.0,
-                    ..NpsAuv2Params::default()
-                },
-                NpsAuv2Corrections::all(),
-            )
-            .map_err(Failure::input)?,
-            &label,
-            &text,
-        )?,
-        (VehicleKind::Remus100, false) => eval_csv(&Remus100::default(), &label, &text)?,
-        (VehicleKind::Remus100, true) => eval_csv(
-            &Remus100::new(
-                Remus100Params::default().with_uniform_density(1026.0),
-                Remus100Corrections::all(),
-            )
-            .map_err(Failure::input)?,
-            &label,
-            &text,
-        )?,
+    let physics = if args.corrected {
+        Physics::Corrected
+    } else {
+        Physics::Mss
     };
+    let out = args.vehicle.visit(Eval {
+        physics,
+        label: &label,
+        text: &text,
+    })?;
     let mut stdout = std::io::stdout().lock();
     stdout
         .write_all(out.as_bytes())

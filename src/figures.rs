@@ -7,15 +7,19 @@ use std::path::Path;
 use fathom_sim::{MemoryRecorder, PlaneSample};
 use plotters::prelude::*;
 
-use crate::output::write_atomic;
+use crate::output::OutputSet;
 
 type Pick = fn(&PlaneSample) -> f64;
 /// `(t, value)` points of one line.
 type Curve = Vec<(f64, f64)>;
 
-/// Write `<dir>/<scene>_<plane>.svg` for each plane that was logged.
-pub fn write(dir: &Path, scene: &str, mem: &MemoryRecorder) -> anyhow::Result<Vec<String>> {
-    let mut written = Vec::new();
+/// Add `<dir>/<scene>_<plane>.svg` to `outputs` for each plane that was logged.
+pub fn write(
+    outputs: &mut OutputSet,
+    dir: &Path,
+    scene: &str,
+    mem: &MemoryRecorder,
+) -> anyhow::Result<()> {
     let runs: Vec<String> = mem
         .info
         .as_ref()
@@ -136,8 +140,7 @@ pub fn write(dir: &Path, scene: &str, mem: &MemoryRecorder) -> anyhow::Result<Ve
             root.present()?;
         }
         let path = dir.join(format!("{scene}_{plane}.svg"));
-        write_atomic(&path, svg.as_bytes())?;
-        written.push(path.display().to_string());
+        outputs.write(&path, svg.as_bytes())?;
     }
-    Ok(written)
+    Ok(())
 }

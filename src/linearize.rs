@@ -4,7 +4,8 @@ use clap::Args;
 use fathom_model::linearize::{
     LinearModel, Linearization, RIGID_BODY_STATES, TrimOf, Trimmable, linearize, trim,
 };
-use fathom_model::{NpsAuv2, Remus100};
+use fathom_model::vehicles::VehicleVisitor;
+use fathom_model::{AnyVehicle, BuiltIn};
 use serde_json::{Value, json};
 
 use crate::failure::{Failure, bad_input};
@@ -23,7 +24,7 @@ use crate::vehicle::VehicleKind;
 )]
 pub struct LinearizeArgs {
     /// Which vehicle model.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = crate::vehicle::parser())]
     vehicle: VehicleKind,
     /// Trim forward speed u0 (m/s).
     #[arg(long)]
@@ -126,16 +127,17 @@ pub fn report(kind: VehicleKind, speed: f64, depth: f64) -> Result<Report, Failu
             "--speed and --depth must be finite numbers (got {speed}, {depth})"
         )));
     }
-    match kind {
-        VehicleKind::NpsAuv2 => report_for(&NpsAuv2::default(), speed, depth, |v, t| {
-            Some([
-                v.paper_steering(t.speed, t.n_rpm),
-                v.paper_diving(t.speed, t.n_rpm),
-                v.paper_diving_with_heave(t.speed, t.n_rpm),
-            ])
-        }),
-        VehicleKind::Remus100 => report_for(&Remus100::default(), speed, depth, |_, _| None),
+    struct Reporter(f64, f64);
+    impl VehicleVisitor for Reporter {
+        type Output = Result<Report, Failure>;
+        fn visit<V: BuiltIn>(self, v: &V) -> Self::Output {
+            report_for(v, self.0, self.1, |v, t| {
+                v.paper_models(t.speed, t.n_rpm)
+                    .map(|p| [p.steering, p.diving, p.diving_with_heave])
+            })
+        }
     }
+    AnyVehicle::default_of(kind).visit(Reporter(speed, depth))
 }
 
 fn rows(m: &nalgebra::DMatrix<f64>) -> Value {

@@ -6,12 +6,13 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use clap::Args;
+use fathom_model::Plane;
 use fathom_rerun::RerunRecorder;
 use fathom_scene::{Scene, SceneSource};
 use fathom_sim::{CsvRecorder, Recorder, RunMetrics, Scenario, SimError};
 
 use crate::failure::{Failure, bad_input};
-use crate::output::{temp_path, write_atomic};
+use crate::output::OutputSet;
 
 /// Run a scene file: simulate, record, and summarise.
 #[derive(Debug, Args)]
@@ -77,18 +78,6 @@ fn sim_to_failure(source: &SceneSource, e: SimError) -> Failure {
     }
 }
 
-fn partial_path(path: &Path) -> PathBuf {
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let ext = path
-        .extension()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    path.with_file_name(format!("{stem}.partial.{ext}"))
-}
-
 fn human_bytes(n: u64) -> String {
     if n >= 1 << 20 {
         format!("{:.1} MiB", n as f64 / (1u64 << 20) as f64)
@@ -99,13 +88,16 @@ fn human_bytes(n: u64) -> String {
 
 fn summary_line(m: &RunMetrics) -> String {
     let mut parts = vec![format!("{:<10}", m.controller)];
-    for (name, p, unit, scale) in [
-        ("heading", &m.steering, "deg", 180.0 / std::f64::consts::PI),
-        ("depth", &m.diving, "m", 1.0),
-    ] {
+    for plane in Plane::ALL {
+        let p = match plane {
+            Plane::Steering => &m.steering,
+            Plane::Diving => &m.diving,
+        };
         if let Some(p) = p {
+            let (unit, scale) = plane.display_unit();
             parts.push(format!(
-                "{name} RMS error {:.4} {unit}, max {:.4} {unit}, fin TV {:.3} rad, saturated {:.1} s",
+                "{} RMS error {:.4} {unit}, max {:.4} {unit}, fin TV {:.3} rad, saturated {:.1} s",
+                plane.output_label(),
                 p.rms_error * scale,
                 p.max_error * scale,
                 p.control_total_variation,
@@ -130,8 +122,8 @@ fn summary_line(m: &RunMetrics) -> String {
     parts.join("  ")
 }
 
-/// Run `fathom run`.
-pub fn run(args: &RunArgs) -> Result<(), Failure> {
+/// The scene of `fathom run`, with the command line's overrides.
+fn scene_for_run(args: &RunArgs) -> Result<(SceneSource, Scene), Failure> {
     let (source, mut scene) = load_scene(&args.scene)?;
     if let Some(d) = args.duration {
         if !(d.is_finite() && d > 0.0) {
@@ -141,147 +133,153 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
         }
         scene.simulation.duration = d;
     }
-    let scenario = build(&source, &scene)?;
-    let rrd = args.output.clone().or(scene.output.recording.clone());
-    let csv = args.csv.clone().or(scene.output.csv.clone());
-    let metrics_path = args.metrics.clone().or(scene.output.metrics.clone());
+    Ok((source, scene))
+}
 
-    let stop = Arc::new(AtomicBool::new(false));
-    {
-        let stop = stop.clone();
-        // A second Ctrl-C while finishing would be ignored; that is acceptable.
-        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed));
+/// The recorders of `fathom run`, each writing into its file of the output set.
+struct Recorders {
+    rerun: Option<RerunRecorder>,
+    csv: Option<CsvRecorder<std::io::BufWriter<std::fs::File>>>,
+    memory: Option<fathom_sim::MemoryRecorder>,
+}
+
+impl Recorders {
+    /// Open the recording and the CSV (the command line's paths, else the scene's).
+    fn open(args: &RunArgs, scene: &Scene, outputs: &mut OutputSet) -> Result<Self, Failure> {
+        let rerun = match args.output.as_ref().or(scene.output.recording.as_ref()) {
+            Some(p) => {
+                let tmp = outputs.add(p).map_err(Failure::input)?;
+                Some(RerunRecorder::to_file(&tmp).map_err(Failure::run)?)
+            }
+            None => None,
+        };
+        let csv = match args.csv.as_ref().or(scene.output.csv.as_ref()) {
+            Some(p) => {
+                let tmp = outputs.add(p).map_err(Failure::input)?;
+                let file = std::fs::File::create(&tmp).map_err(|e| {
+                    Failure::run(anyhow::anyhow!("cannot create {}: {e}", tmp.display()))
+                })?;
+                Some(CsvRecorder::new(std::io::BufWriter::new(file)))
+            }
+            None => None,
+        };
+        let memory = args
+            .plots
+            .as_ref()
+            .map(|_| fathom_sim::MemoryRecorder::default());
+        Ok(Self { rerun, csv, memory })
     }
 
-    for p in [&rrd, &csv].into_iter().flatten() {
-        if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(|e| {
-                Failure::run(anyhow::anyhow!("cannot create {}: {e}", dir.display()))
-            })?;
-        }
-    }
-    let rrd_tmp = rrd.as_ref().map(|p| temp_path(p));
-    let csv_tmp = csv.as_ref().map(|p| temp_path(p));
-    let mut rerun_rec = match &rrd_tmp {
-        Some(p) => Some(RerunRecorder::to_file(p).map_err(Failure::run)?),
-        None => None,
-    };
-    let mut csv_rec = match &csv_tmp {
-        Some(p) => Some(CsvRecorder::new(std::io::BufWriter::new(
-            std::fs::File::create(p)
-                .map_err(|e| Failure::run(anyhow::anyhow!("cannot create {}: {e}", p.display())))?,
-        ))),
-        None => None,
-    };
-    let bar = if args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
-        indicatif::ProgressBar::hidden()
-    } else {
-        let b = indicatif::ProgressBar::new(1);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} {msg} [{bar:40}] {percent}% ({eta})",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b.set_message(scene.name.clone());
-        b
-    };
-    let started = Instant::now();
-    let mut mem = args
-        .plots
-        .as_ref()
-        .map(|_| fathom_sim::MemoryRecorder::default());
-    let outcome = {
+    fn all(&mut self) -> Vec<&mut dyn Recorder> {
         let mut recs: Vec<&mut dyn Recorder> = Vec::new();
-        if let Some(m) = mem.as_mut() {
+        if let Some(m) = self.memory.as_mut() {
             recs.push(m);
         }
-        if let Some(r) = rerun_rec.as_mut() {
+        if let Some(r) = self.rerun.as_mut() {
             recs.push(r);
         }
-        if let Some(r) = csv_rec.as_mut() {
+        if let Some(r) = self.csv.as_mut() {
             recs.push(r);
         }
-        let mut progress = |done: u64, total: u64| {
+        recs
+    }
+}
+
+fn progress_bar(args: &RunArgs, scene: &Scene) -> indicatif::ProgressBar {
+    if args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        return indicatif::ProgressBar::hidden();
+    }
+    let b = indicatif::ProgressBar::new(1);
+    b.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} {msg} [{bar:40}] {percent}% ({eta})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    b.set_message(scene.name.clone());
+    b
+}
+
+/// Ctrl-C sets the flag; the runner polls it and stops cleanly.
+fn stop_on_ctrl_c() -> Arc<AtomicBool> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    // A second Ctrl-C while finishing would be ignored; that is acceptable.
+    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
+    stop
+}
+
+/// Run `fathom run`.
+pub fn run(args: &RunArgs) -> Result<(), Failure> {
+    let (source, scene) = scene_for_run(args)?;
+    let scenario = build(&source, &scene)?;
+    let mut outputs = OutputSet::new();
+    let mut recorders = Recorders::open(args, &scene, &mut outputs)?;
+    let metrics_tmp = match args.metrics.as_ref().or(scene.output.metrics.as_ref()) {
+        Some(p) => Some(outputs.add(p).map_err(Failure::input)?),
+        None => None,
+    };
+    let stop = stop_on_ctrl_c();
+    let bar = progress_bar(args, &scene);
+    let started = Instant::now();
+    let outcome = fathom_sim::run(
+        &scenario,
+        &mut recorders.all(),
+        &stop,
+        &mut |done, total| {
             bar.set_length(total.max(1));
             bar.set_position(done);
-        };
-        fathom_sim::run(&scenario, &mut recs, &stop, &mut progress)
-    };
+        },
+    );
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
-    drop(rerun_rec); // closes the file
-    drop(csv_rec);
-    let outcome = match outcome {
-        Ok(o) => o,
-        Err(e) => {
-            for p in [&rrd_tmp, &csv_tmp].into_iter().flatten() {
-                let _ = std::fs::remove_file(p);
-            }
-            return Err(sim_to_failure(&source, e));
-        }
-    };
+    let memory = recorders.memory.take();
+    drop(recorders); // closes the files
+    let outcome = outcome.map_err(|e| sim_to_failure(&source, e))?;
     let complete = outcome.failures.is_empty();
-    let mut written = Vec::new();
-    for (tmp, target) in [(&rrd_tmp, &rrd), (&csv_tmp, &csv)] {
-        if let (Some(tmp), Some(target)) = (tmp, target) {
-            let dest = if complete {
-                target.clone()
-            } else {
-                partial_path(target)
-            };
-            std::fs::rename(tmp, &dest).map_err(|e| {
-                Failure::run(anyhow::anyhow!(
-                    "cannot move {} to {}: {e}",
-                    tmp.display(),
-                    dest.display()
-                ))
-            })?;
-            let size = std::fs::metadata(&dest).map(|m| m.len()).unwrap_or(0);
-            written.push(format!("{} ({})", dest.display(), human_bytes(size)));
-        }
-    }
-    if let Some(path) = &metrics_path {
+    if let Some(tmp) = &metrics_tmp {
         let json = serde_json::json!({
             "scene": scene.name,
             "complete": complete,
             "perturbation": scenario.perturbation,
             "runs": outcome.metrics,
         });
-        let dest = if complete {
-            path.clone()
-        } else {
-            partial_path(path)
-        };
-        write_atomic(
-            &dest,
-            (serde_json::to_string_pretty(&json).map_err(Failure::run)? + "\n").as_bytes(),
-        )
-        .map_err(Failure::run)?;
-        written.push(dest.display().to_string());
+        let text = serde_json::to_string_pretty(&json).map_err(Failure::run)? + "\n";
+        std::fs::write(tmp, text)
+            .map_err(|e| Failure::run(anyhow::anyhow!("cannot write {}: {e}", tmp.display())))?;
     }
-    if let (Some(dir), Some(mem)) = (&args.plots, &mem) {
-        written.extend(crate::figures::write(dir, &scene.name, mem).map_err(Failure::run)?);
+    if let (Some(dir), Some(mem)) = (&args.plots, &memory) {
+        crate::figures::write(&mut outputs, dir, &scene.name, mem).map_err(Failure::run)?;
     }
+    let written = outputs.commit(complete).map_err(Failure::run)?;
     if !args.quiet {
-        let simulated = scene.simulation.duration;
-        eprintln!(
-            "{}: {} run(s) of {simulated} s simulated in {wall:.2} s{}",
-            scene.name,
-            scene.controllers.len(),
-            if written.is_empty() {
-                String::new()
-            } else {
-                format!("; wrote {}", written.join(", "))
-            }
-        );
-        for m in &outcome.metrics {
-            eprintln!("  {}", summary_line(m));
-        }
+        summarise(&scene, wall, &written, &outcome.metrics);
     }
     match outcome.failures.into_iter().next() {
         None => Ok(()),
         Some(f) => Err(Failure::run(f)),
+    }
+}
+
+fn summarise(scene: &Scene, wall: f64, written: &[PathBuf], metrics: &[RunMetrics]) {
+    let files: Vec<String> = written
+        .iter()
+        .map(|p| {
+            let size = std::fs::metadata(p).map(|m| m.len()).unwrap_or(0);
+            format!("{} ({})", p.display(), human_bytes(size))
+        })
+        .collect();
+    eprintln!(
+        "{}: {} run(s) of {} s simulated in {wall:.2} s{}",
+        scene.name,
+        scene.controllers.len(),
+        scene.simulation.duration,
+        if files.is_empty() {
+            String::new()
+        } else {
+            format!("; wrote {}", files.join(", "))
+        }
+    );
+    for m in metrics {
+        eprintln!("  {}", summary_line(m));
     }
 }
 

@@ -12,7 +12,7 @@ use fathom_sim::sweep::{self, Row, Shard, SummaryRow, SweepPlan, SweepRun};
 use plotters::prelude::*;
 
 use crate::failure::{Failure, bad_input};
-use crate::output::write_atomic;
+use crate::output::{OutputSet, write_atomic};
 use crate::run::load_scene;
 
 /// Run a scene many times: every controller set x uncertainty level x seed, in parallel.
@@ -214,7 +214,12 @@ fn summary_csv(summary: &[SummaryRow]) -> anyhow::Result<Vec<u8>> {
 
 /// One SVG box plot per metric: a box per controller and level (quartiles, the median as a
 /// line, whiskers to the smallest and largest value, the 95th percentile as a dot).
-fn box_plots(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<usize> {
+fn box_plots(
+    outputs: &mut OutputSet,
+    dir: &Path,
+    columns: &[String],
+    rows: &[Row],
+) -> anyhow::Result<usize> {
     let colours = [
         RGBColor(230, 120, 30),
         RGBColor(40, 120, 220),
@@ -306,7 +311,7 @@ fn box_plots(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<usi
             }
             root.present()?;
         }
-        write_atomic(&dir.join(format!("{metric}.svg")), svg.as_bytes())?;
+        outputs.write(&dir.join(format!("{metric}.svg")), svg.as_bytes())?;
         n += 1;
     }
     Ok(n)
@@ -314,10 +319,12 @@ fn box_plots(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<usi
 
 /// Results, summary and plots of a complete sweep into `dir`.
 fn write_all(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<(PathBuf, usize)> {
-    write_atomic(&dir.join("results.csv"), &results_csv(columns, rows)?)?;
+    let mut outputs = OutputSet::new();
+    outputs.write(&dir.join("results.csv"), &results_csv(columns, rows)?)?;
     let summary = sweep::summary(rows, columns);
-    write_atomic(&dir.join("summary.csv"), &summary_csv(&summary)?)?;
-    let plots = box_plots(&dir.join("plots"), columns, rows)?;
+    outputs.write(&dir.join("summary.csv"), &summary_csv(&summary)?)?;
+    let plots = box_plots(&mut outputs, &dir.join("plots"), columns, rows)?;
+    outputs.commit(true)?;
     Ok((dir.to_path_buf(), plots))
 }
 

@@ -11,11 +11,12 @@ use std::path::PathBuf;
 use clap::Args;
 use fathom_model::fidelity::{Fit, Manoeuvre, ManoeuvreSpec, Plane, Response, fit, run_manoeuvre};
 use fathom_model::linearize::{LinearModel, TrimOf, Trimmable, linearize, trim};
-use fathom_model::{NpsAuv2, Remus100};
+use fathom_model::vehicles::VehicleVisitor;
+use fathom_model::{AnyVehicle, BuiltIn};
 use serde_json::json;
 
 use crate::failure::{Failure, bad_input};
-use crate::output::write_atomic;
+use crate::output::OutputSet;
 use crate::vehicle::VehicleKind;
 
 /// Compare the nonlinear vehicle with its linear models over standard manoeuvres.
@@ -32,7 +33,7 @@ use crate::vehicle::VehicleKind;
 )]
 pub struct ValidateArgs {
     /// Which vehicle model.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = crate::vehicle::parser())]
     vehicle: VehicleKind,
     /// Trim speeds (m/s), comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "1.2")]
@@ -271,7 +272,7 @@ fn markdown(args: &ValidateArgs, cases: &[Case]) -> String {
 
 fn to_json(args: &ValidateArgs, cases: &[Case]) -> serde_json::Value {
     json!({
-        "vehicle": match args.vehicle { VehicleKind::NpsAuv2 => "nps-auv2", VehicleKind::Remus100 => "remus100" },
+        "vehicle": args.vehicle.name(),
         "depth": args.depth,
         "step_secs": H,
         "cases": cases.iter().map(|c| json!({
@@ -374,20 +375,27 @@ pub fn run(args: &ValidateArgs) -> Result<(), Failure> {
             "--amplitudes-deg: {a} is not in (0, 90] deg"
         )));
     }
-    let cases = match args.vehicle {
-        VehicleKind::NpsAuv2 => cases_for(&NpsAuv2::default(), args, |v, t, plane| match plane {
-            Plane::Steering => vec![("paper", v.paper_steering(t.speed, t.n_rpm))],
-            Plane::Diving => vec![
-                ("paper", v.paper_diving(t.speed, t.n_rpm)),
-                ("paper-w", v.paper_diving_with_heave(t.speed, t.n_rpm)),
-            ],
-        })?,
-        VehicleKind::Remus100 => cases_for(&Remus100::default(), args, |_, _, _| Vec::new())?,
-    };
+    struct Cases<'a>(&'a ValidateArgs);
+    impl VehicleVisitor for Cases<'_> {
+        type Output = Result<Vec<Case>, Failure>;
+        fn visit<V: BuiltIn>(self, v: &V) -> Self::Output {
+            cases_for(v, self.0, |v, t, plane| {
+                let Some(p) = v.paper_models(t.speed, t.n_rpm) else {
+                    return Vec::new();
+                };
+                match plane {
+                    Plane::Steering => vec![("paper", p.steering)],
+                    Plane::Diving => vec![("paper", p.diving), ("paper-w", p.diving_with_heave)],
+                }
+            })
+        }
+    }
+    let cases = AnyVehicle::default_of(args.vehicle).visit(Cases(args))?;
     print!("{}", table(&cases));
+    let mut outputs = OutputSet::new();
     if let Some(path) = &args.json {
         let text = serde_json::to_string_pretty(&to_json(args, &cases)).map_err(Failure::run)?;
-        write_atomic(path, text.as_bytes()).map_err(Failure::run)?;
+        outputs.write(path, text.as_bytes()).map_err(Failure::run)?;
     }
     if let Some(path) = &args.recording {
         let mut series: Vec<fathom_rerun::Series> = Vec::new();
@@ -411,15 +419,13 @@ pub fn run(args: &ValidateArgs) -> Result<(), Failure> {
                 series.push((format!("{base}/{model}"), r.t.clone(), scaled(&r.linear[i])));
             }
         }
-        let tmp = crate::output::temp_path(path);
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(Failure::run)?;
-        }
+        let tmp = outputs.add(path).map_err(Failure::run)?;
         fathom_rerun::write_series(&tmp, &series).map_err(Failure::run)?;
-        std::fs::rename(&tmp, path).map_err(Failure::run)?;
     }
     if let Some(path) = &args.markdown {
-        write_atomic(path, markdown(args, &cases).as_bytes()).map_err(Failure::run)?;
+        outputs
+            .write(path, markdown(args, &cases).as_bytes())
+            .map_err(Failure::run)?;
     }
     if let Some(dir) = &args.plots {
         for (speed_ix, &speed) in args.speed.iter().enumerate() {
@@ -437,17 +443,15 @@ pub fn run(args: &ValidateArgs) -> Result<(), Failure> {
                     );
                     let svg = plot(&group, &title).map_err(Failure::run)?;
                     let path = dir.join(format!("{}_{}_{speed}.svg", plane.name(), m.name()));
-                    write_atomic(&path, svg.as_bytes()).map_err(Failure::run)?;
+                    outputs.write(&path, svg.as_bytes()).map_err(Failure::run)?;
                 }
             }
         }
     }
+    outputs.commit(true).map_err(Failure::run)?;
     Ok(())
 }
 
 fn cases_vehicle(args: &ValidateArgs) -> &'static str {
-    match args.vehicle {
-        VehicleKind::NpsAuv2 => "NPS AUV II",
-        VehicleKind::Remus100 => "REMUS 100",
-    }
+    args.vehicle.name()
 }

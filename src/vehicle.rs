@@ -1,14 +1,15 @@
-//! The vehicles the CLI knows.
+//! `--vehicle NAME`: any vehicle of the registry, its names and descriptions from there.
 
-use clap::ValueEnum;
+pub use fathom_model::VehicleKind;
 
-/// A vehicle model, as named on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum VehicleKind {
-    /// NPS AUV II (Healey and Lienard 1993), MSS npsauv.m: 17 states, 5 commands.
-    #[value(name = "nps-auv2")]
-    NpsAuv2,
-    /// REMUS 100, MSS remus100.m: 12 states, 3 commands.
-    #[value(name = "remus100")]
-    Remus100,
+/// The clap parser of a vehicle name: the registry's names are the possible values, each
+/// with its description in `--help`.
+pub fn parser() -> impl clap::builder::TypedValueParser<Value = VehicleKind> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    PossibleValuesParser::new(
+        VehicleKind::ALL
+            .iter()
+            .map(|k| PossibleValue::new(k.name()).help(k.description())),
+    )
+    .map(|name| VehicleKind::from_name(&name).expect("clap only passes listed names"))
 }

@@ -48,6 +48,16 @@ pub enum ModelError {
         /// Vehicle name.
         vehicle: &'static str,
     },
+    /// A correction name the vehicle does not have.
+    #[error("{vehicle} has no correction `{name}` (it has: {known})")]
+    UnknownCorrection {
+        /// Vehicle name.
+        vehicle: &'static str,
+        /// The name asked for.
+        name: String,
+        /// The vehicle's correction names.
+        known: String,
+    },
     /// A parameter has a value the model cannot use.
     #[error("{vehicle}: parameter {name} = {value} is invalid: {expected}")]
     InvalidParameter {

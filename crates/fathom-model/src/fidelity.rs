@@ -3,40 +3,15 @@
 
 use nalgebra::DVector;
 
+pub use crate::Plane;
 use crate::linearize::{LinearModel, TrimOf, Trimmable};
 use crate::{Current, ModelError, StateVector};
 
-/// Which plane a manoeuvre excites.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Plane {
-    /// Rudder in, heading out.
-    Steering,
-    /// Stern plane in, depth out.
-    Diving,
-}
-
-impl Plane {
-    /// Index of the output in the rigid-body state (psi or z).
-    pub fn output_index(self) -> usize {
-        match self {
-            Plane::Steering => 11,
-            Plane::Diving => 8,
-        }
-    }
-    /// Index of the angle a zig-zag switches on (psi or theta).
-    fn switch_index(self) -> usize {
-        match self {
-            Plane::Steering => 11,
-            Plane::Diving => 10,
-        }
-    }
-    /// Name, as in tables.
-    pub fn name(self) -> &'static str {
-        match self {
-            Plane::Steering => "steering",
-            Plane::Diving => "diving",
-        }
+/// Index of the angle a zig-zag switches on (psi, or theta for diving) in the rigid-body state.
+fn switch_index(plane: Plane) -> usize {
+    match plane {
+        Plane::Steering => 11,
+        Plane::Diving => 10,
     }
 }
 
@@ -172,7 +147,7 @@ pub fn run_manoeuvre<V: Trimmable>(
         Plane::Diving => V::STERN_PLANE,
     };
     let out = spec.plane.output_index();
-    let sw = spec.plane.switch_index();
+    let sw = switch_index(spec.plane);
     let steps = (spec.duration / spec.h).round() as usize;
     let mut x = trim.x;
     let base = x.as_slice()[out];

@@ -38,23 +38,18 @@ pub struct Scene {
     pub world: Option<WorldSpec>,
 }
 
-/// Which vehicle model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum VehicleModel {
-    /// NPS AUV II (MSS npsauv.m).
-    #[serde(rename = "nps-auv2")]
-    NpsAuv2,
-    /// REMUS 100 (MSS remus100.m).
-    Remus100,
-}
+pub use fathom_model::{Physics, VehicleKind};
 
 /// The vehicle: model, parameter overrides, initial state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleSpec {
-    /// `nps-auv2` or `remus100`.
-    pub model: VehicleModel,
+    /// A built-in vehicle's name (`fathom_model::VehicleKind::NAMES`).
+    pub model: VehicleKind,
+    /// `mss` (default: reproduce MSS), `corrected` (every correction), or
+    /// `{ only = ["name", ...] }` (the named corrections, docs/MODEL.md).
+    #[serde(default)]
+    pub physics: Physics,
     /// Parameter overrides by name (SNAME names such as `Z_w`, or `weight`, `z_g`, ...).
     #[serde(default)]
     pub params: BTreeMap<String, f64>,
@@ -95,22 +90,13 @@ pub enum PlantKind {
     Linear,
 }
 
-/// A control plane.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Plane {
-    /// Heading by rudder; states v, r, psi.
-    Steering,
-    /// Depth by stern plane; states q, theta, z.
-    Diving,
-}
+pub use fathom_model::Plane;
 
 /// Which linear model: the seed paper's (eq. 14, 19) or the Jacobian sub-block.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum LinearModelKind {
     /// Seed eq. 14 (steering) and eq. 19 (diving), from the coefficients.
-    #[default]
     Paper,
     /// The sub-block of the numerical linearization.
     Jacobian,
@@ -124,9 +110,9 @@ pub struct PlantSpec {
     pub kind: PlantKind,
     /// For a linear plant: `steering` or `diving`.
     pub plane: Option<Plane>,
-    /// Linear model the controllers are designed on (and, for a linear plant, simulated).
-    #[serde(default)]
-    pub model: LinearModelKind,
+    /// Linear model the controllers are designed on (and, for a linear plant, simulated);
+    /// default: the paper's where the vehicle has them, else the Jacobian's.
+    pub model: Option<LinearModelKind>,
     /// Trim forward speed (m/s): the linearization point and the initial speed.
     pub speed: f64,
     /// Propeller command (rpm); default: the trim propeller speed.

@@ -79,10 +79,7 @@ pub(crate) fn validate(s: &Scene) -> Check {
             ));
         }
         for (plane, spec) in [(Plane::Steering, &c.steering), (Plane::Diving, &c.diving)] {
-            let pname = match plane {
-                Plane::Steering => "steering",
-                Plane::Diving => "diving",
-            };
+            let pname = plane.name();
             let path = format!("{base}.{pname}");
             match spec {
                 Some(spec) => {

@@ -8,7 +8,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fathom_scene::SceneSource;
-use fathom_sim::hull::HullProfile;
+use fathom_sim::hull::{HullProfile, HullShape};
 use fathom_sim::world::World;
 
 const WORLD: &str = r#"

@@ -4,94 +4,26 @@
 //! The same shape is used for contacts in the world and, as a triangle mesh, for the hull
 //! drawn in the recording.
 
+use fathom_model::MassProperties;
+pub use fathom_model::hull::HullProfile;
 use parry3d_f64::math::Vector;
 use parry3d_f64::shape::{ConvexPolyhedron, Shape};
 
-/// A Myring body of revolution along the body x axis, nose forward, centred on the body
-/// origin: nose length `a`, parallel middle body `b`, tail `c`, diameter `d`.
-///
-/// # Source
-/// Myring (1976), "A theoretical study of body drag in subcritical axisymmetric flow",
-/// Aeronautical Quarterly 27(3), as used for REMUS by Prestero (2001), MIT MSc thesis,
-/// Eq. 2.1-2.2: nose `r = d/2 (1 - ((x - a)/a)^2)^(1/n)`, tail
-/// `r = d/2 - (3d/(2c^2) - tan(theta)/c) xi^2 + (d/c^3 - tan(theta)/c^2) xi^3`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HullProfile {
-    /// Nose length a (m).
-    pub a: f64,
-    /// Middle body length b (m).
-    pub b: f64,
-    /// Tail length c (m).
-    pub c: f64,
-    /// Diameter d (m).
-    pub d: f64,
-    /// Nose exponent n (2: elliptic).
-    pub n: f64,
-    /// Tail semi-angle at the end theta (rad).
-    pub tail_angle: f64,
-}
-
-impl HullProfile {
-    /// The REMUS 100 proportions of Prestero (2001) Table 2.1 (a = 0.191, b = 0.654,
-    /// c = 0.541 m of a 1.386 m Myring body, n = 2, theta = 0.436 rad), scaled to a hull of
-    /// `length` and `diameter`.
-    pub fn myring_remus(length: f64, diameter: f64) -> Self {
-        let total = 0.191 + 0.654 + 0.541;
-        Self {
-            a: length * 0.191 / total,
-            b: length * 0.654 / total,
-            c: length * 0.541 / total,
-            d: diameter,
-            n: 2.0,
-            tail_angle: 0.436,
-        }
-    }
-
-    /// NPS AUV II: a long parallel body with a short round nose (10 % of the length) and a
-    /// 25 % tail tapering at 20 deg; Healey and Lienard (1993) give the outline, not a
-    /// profile, so these proportions are ours.
-    pub fn nps_auv2(length: f64, diameter: f64) -> Self {
-        Self {
-            a: 0.10 * length,
-            b: 0.65 * length,
-            c: 0.25 * length,
-            d: diameter,
-            n: 2.0,
-            tail_angle: 20f64.to_radians(),
-        }
-    }
-
-    /// Hull length a + b + c (m).
-    pub fn length(&self) -> f64 {
-        self.a + self.b + self.c
-    }
-
-    /// Radius (m) at body x (m, origin at mid-length, x forward); 0 outside the hull.
-    pub fn radius(&self, x: f64) -> f64 {
-        let l = self.length();
-        // s: distance from the nose tip backwards.
-        let s = l / 2.0 - x;
-        let r0 = self.d / 2.0;
-        if !(0.0..=l).contains(&s) {
-            0.0
-        } else if s < self.a {
-            let u = (s - self.a) / self.a;
-            r0 * (1.0 - u * u).max(0.0).powf(1.0 / self.n)
-        } else if s <= self.a + self.b {
-            r0
-        } else {
-            let xi = s - self.a - self.b;
-            let (c, d, t) = (self.c, self.d, self.tail_angle.tan());
-            (r0 - (3.0 * d / (2.0 * c * c) - t / c) * xi * xi
-                + (d / (c * c * c) - t / (c * c)) * xi.powi(3))
-            .max(0.0)
-        }
-    }
-
+/// The parry side of a [`HullProfile`].
+pub trait HullShape {
     /// Points on the surface: `stations` sections from tail to nose (cosine-spaced, so the
     /// nose and tail are resolved), `sides` points each, body axes (x forward, y starboard,
     /// z down).
-    pub fn surface_points(&self, stations: usize, sides: usize) -> Vec<Vector> {
+    fn surface_points(&self, stations: usize, sides: usize) -> Vec<Vector>;
+    /// The convex hull of 48 sections of 32 points: the shape for contacts and drawing.
+    fn shape(&self) -> ConvexPolyhedron;
+}
+
+impl HullShape for HullProfile {
+    /// Points on the surface: `stations` sections from tail to nose (cosine-spaced, so the
+    /// nose and tail are resolved), `sides` points each, body axes (x forward, y starboard,
+    /// z down).
+    fn surface_points(&self, stations: usize, sides: usize) -> Vec<Vector> {
         let l = self.length();
         let mut pts = Vec::with_capacity(stations * sides + 2);
         pts.push(Vector::new(-l / 2.0, 0.0, 0.0));
@@ -111,7 +43,7 @@ impl HullProfile {
     }
 
     /// The convex hull of 48 sections of 32 points: the shape for contacts and drawing.
-    pub fn shape(&self) -> ConvexPolyhedron {
+    fn shape(&self) -> ConvexPolyhedron {
         ConvexPolyhedron::from_convex_hull(&self.surface_points(48, 32))
             .expect("a body of revolution with positive radius has a 3D convex hull")
     }
@@ -142,6 +74,11 @@ pub const BUOYANCY_MARGIN: f64 = 0.10;
 pub const INERTIA_MARGIN: f64 = 0.30;
 
 impl HullCheck {
+    /// Compare the hull of `profile` with the vehicle's mass properties.
+    pub fn of(profile: &HullProfile, m: &MassProperties) -> Self {
+        Self::new(&profile.shape(), m.rho, m.g, m.mass, m.buoyancy, m.inertia)
+    }
+
     /// Compare the hull `shape` with a model of mass `mass`, buoyancy `buoyancy`, inertia
     /// `inertia` in water of density `rho` under gravity `g`.
     pub fn new(

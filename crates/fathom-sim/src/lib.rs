@@ -22,5 +22,5 @@ pub use metrics::{PlaneMetrics, RunMetrics};
 pub use recorder::{
     CsvRecorder, MemoryRecorder, PlaneSample, RecordError, Recorder, RunInfo, Sample, VehicleSample,
 };
-pub use runner::{RunOutcome, run};
+pub use runner::{Run, RunOutcome, SetOutcome, run};
 pub use scenario::Scenario;

@@ -8,6 +8,8 @@
 
 use serde::Serialize;
 
+use crate::recorder::PlaneSample;
+
 /// Metrics of one plane of one run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PlaneMetrics {
@@ -61,6 +63,30 @@ pub struct CrossTrack {
     pub rms: f64,
     /// Largest magnitude (m).
     pub max: f64,
+}
+
+/// Accumulates the cross-track error of a line-of-sight run into a [`CrossTrack`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CrossTrackAccumulator {
+    sum_sq: f64,
+    max: f64,
+    n: u64,
+}
+
+impl CrossTrackAccumulator {
+    /// One control instant's cross-track error (m).
+    pub fn add(&mut self, e: f64) {
+        self.sum_sq += e * e;
+        self.max = self.max.max(e.abs());
+        self.n += 1;
+    }
+    /// RMS and largest magnitude; none without samples.
+    pub fn finish(&self) -> Option<CrossTrack> {
+        (self.n > 0).then(|| CrossTrack {
+            rms: (self.sum_sq / self.n as f64).sqrt(),
+            max: self.max,
+        })
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -123,10 +149,10 @@ impl PlaneAccumulator {
         }
     }
 
-    /// One control instant: time, output, raw reference, prefiltered reference, applied
-    /// input, e and e_hat.
-    #[expect(clippy::too_many_arguments, reason = "one sample of each signal")]
-    pub fn add(&mut self, t: f64, y: f64, y_ref: f64, y_d: f64, u: f64, e: f64, e_hat: f64) {
+    /// One control instant `t` (s): the plane's sample as the controller saw it (output
+    /// `x[2]`, raw reference, prefiltered reference `x_d[2]`, applied input, e and e_hat).
+    pub fn add(&mut self, t: f64, s: &PlaneSample) {
+        let (y, y_ref, y_d, u, e, e_hat) = (s.x[2], s.y_ref, s.x_d[2], s.u, s.e, s.e_hat);
         let changed = match self.last_ref {
             None => true,
             Some(r) => self.stepwise && (r - y_ref).abs() > 1e-12,

@@ -5,13 +5,11 @@
 use std::collections::BTreeMap;
 
 use fathom_control::Plant;
-use fathom_model::linearize::{LinearModel, TrimOf, Trimmable, linearize, trim};
-use fathom_model::{
-    NpsAuv2, NpsAuv2Corrections, NpsAuv2Params, Remus100, Remus100Corrections, Remus100Params,
-};
-use fathom_scene::{
-    LinearModelKind, Plane, PlantKind, Scene, Uncertainty, UncertaintyPattern, VehicleModel,
-};
+use fathom_model::hull::HullProfile;
+use fathom_model::linearize::{LinearModel, linearize, trim};
+use fathom_model::vehicles::KindVisitor;
+pub use fathom_model::{AnyVehicle, BuiltIn};
+use fathom_scene::{LinearModelKind, Plane, PlantKind, Scene, Uncertainty, UncertaintyPattern};
 use nalgebra::{Matrix3, Vector3};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -19,16 +17,6 @@ use serde::Serialize;
 use serde::de::DeserializeOwned;
 
 use crate::SimError;
-use crate::hull::{HullCheck, HullProfile};
-
-/// The vehicle of a scenario.
-#[derive(Debug, Clone)]
-pub enum AnyVehicle {
-    /// NPS AUV II.
-    NpsAuv2(NpsAuv2),
-    /// REMUS 100.
-    Remus100(Remus100),
-}
 
 /// A scenario ready to run.
 #[derive(Debug, Clone)]
@@ -37,12 +25,16 @@ pub struct Scenario {
     pub scene: Scene,
     /// The simulated vehicle (perturbed, for a nonlinear plant with uncertainty).
     pub vehicle: AnyVehicle,
-    /// Trim propeller speed of the nominal vehicle (rpm).
+    /// Trim propeller speed of the nominal vehicle (rpm); for a scene with only open-loop
+    /// controllers that cannot trim, the plant's `propeller_rpm`.
     pub n_trim_rpm: f64,
     /// Nominal steering model (controllers are designed on it).
     pub steering: Plant,
     /// Nominal diving model.
     pub diving: Plant,
+    /// `false` when the scene has only open-loop controllers and the vehicle could not be
+    /// trimmed at `plant.speed`: no nominal models, so no lumped uncertainty (NaN).
+    pub has_nominal: bool,
     /// The true plant of a linear run (the nominal model with the uncertainty applied).
     pub truth: Option<Plant>,
     /// The perturbation factors applied, by parameter name (for the report).
@@ -126,94 +118,79 @@ fn uniform(rng: &mut ChaCha8Rng) -> f64 {
     (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
 }
 
-/// Scale every SNAME coefficient (the fields whose name starts with a capital) by `1 + delta`.
+/// One perturbation factor: `1 - p` (adverse) or `1 + p delta`, delta uniform in [-1, 1).
+fn factor(u: &Uncertainty, rng: &mut ChaCha8Rng) -> f64 {
+    let p = u.percent / 100.0;
+    match u.pattern {
+        UncertaintyPattern::Adverse => 1.0 - p,
+        UncertaintyPattern::Random => 1.0 + p * uniform(rng),
+    }
+}
+
+/// Scale every SNAME coefficient (the fields whose name starts with a capital) by `1 + delta`,
+/// then the options: the vehicle's mass and inertia parameters, and BG.
 ///
 /// `adverse`: every coefficient scaled by `1 - p` (weaker damping, restoring and fin
 /// forces alike); `random`: delta uniform in [-p, p], drawn per coefficient in name order
-/// from ChaCha8 seeded with `seed`.
-fn perturb<P: Serialize + DeserializeOwned>(
-    params: &P,
+/// from ChaCha8 seeded with `seed`; the options are drawn after the coefficients (so
+/// switching one on does not change the coefficients' draws), in the order mass, inertia,
+/// BG.
+fn perturb<V: BuiltIn>(
+    params: &V::Params,
     u: &Uncertainty,
-) -> Result<(P, BTreeMap<String, f64>), SimError> {
-    let p = u.percent / 100.0;
-    let mut value = serde_json::to_value(params)
-        .map_err(|e| scene_err("environment.uncertainty", e.to_string()))?;
+) -> Result<(V::Params, BTreeMap<String, f64>), SimError> {
+    let key = "environment.uncertainty";
+    let mut value = serde_json::to_value(params).map_err(|e| scene_err(key, e.to_string()))?;
+    let obj = value
+        .as_object_mut()
+        .ok_or_else(|| scene_err(key, "the parameters are not a table"))?;
     let mut factors = BTreeMap::new();
     let mut rng = ChaCha8Rng::seed_from_u64(u.seed);
-    if let Some(obj) = value.as_object_mut() {
-        for (k, v) in obj.iter_mut() {
-            if k.chars().next().is_some_and(|c| c.is_ascii_uppercase())
-                && let Some(x) = v.as_f64()
-            {
-                let f = match u.pattern {
-                    UncertaintyPattern::Adverse => 1.0 - p,
-                    UncertaintyPattern::Random => 1.0 + p * uniform(&mut rng),
-                };
-                factors.insert(k.clone(), f);
-                *v = serde_json::json!(x * f);
+    let mut scale =
+        |obj: &mut serde_json::Map<String, serde_json::Value>, name: &str, rng: &mut ChaCha8Rng| {
+            if let Some(x) = obj.get(name).and_then(serde_json::Value::as_f64) {
+                let f = factor(u, rng);
+                obj.insert(name.to_owned(), serde_json::json!(x * f));
+                factors.insert(name.to_owned(), f);
             }
-        }
-    }
-    // The options, drawn after the coefficients (so switching one on does not change the
-    // coefficients' draws), in the order mass, inertia, BG.
-    let draw = |rng: &mut ChaCha8Rng| match u.pattern {
-        UncertaintyPattern::Adverse => 1.0 - p,
-        UncertaintyPattern::Random => 1.0 + p * uniform(rng),
-    };
-    if let Some(obj) = value.as_object_mut() {
-        let has_weight = obj.contains_key("weight");
-        let has_inertia = obj.contains_key("i_x");
-        let mut scale = |names: &[&str], key: &str, rng: &mut ChaCha8Rng| -> Result<(), SimError> {
-            for n in names {
-                let slot = obj.get_mut(*n).ok_or_else(|| {
-                    scene_err(
-                        &format!("environment.uncertainty.{key}"),
-                        format!("this vehicle has no `{n}` to scale"),
-                    )
-                })?;
-                let f = draw(rng);
-                let x = slot.as_f64().unwrap_or(0.0);
-                *slot = serde_json::json!(x * f);
-                factors.insert((*n).to_owned(), f);
-            }
-            Ok(())
         };
-        if u.mass {
-            // NPS AUV II: the weight W (m = W / g); REMUS 100: the density of its spheroid
-            // (MSS spheroid.m), which scales mass and inertia together.
-            let names: &[&str] = if has_weight {
-                &["weight"]
-            } else {
-                &["rho_mass"]
-            };
-            scale(names, "mass", &mut rng)?;
-        }
-        if u.inertia {
-            if !has_inertia {
-                return Err(scene_err(
-                    "environment.uncertainty.inertia",
-                    "remus100's inertia follows from its mass (MSS spheroid.m): use `mass`",
-                ));
-            }
-            scale(&["i_x", "i_y", "i_z"], "inertia", &mut rng)?;
+    let coefficients: Vec<String> = obj
+        .keys()
+        .filter(|k| k.chars().next().is_some_and(|c| c.is_ascii_uppercase()))
+        .cloned()
+        .collect();
+    for k in &coefficients {
+        scale(obj, k, &mut rng);
+    }
+    if u.mass {
+        for n in V::MASS_PARAMETERS {
+            scale(obj, n, &mut rng);
         }
     }
-    if u.bg
-        && let Some(obj) = value.as_object_mut()
-    {
+    if u.inertia {
+        if V::INERTIA_PARAMETERS.is_empty() {
+            return Err(scene_err(
+                "environment.uncertainty.inertia",
+                format!("{}'s inertia follows from its mass: use `mass`", V::NAME),
+            ));
+        }
+        for n in V::INERTIA_PARAMETERS {
+            scale(obj, n, &mut rng);
+        }
+    }
+    if u.bg {
         let get = |k: &str| obj.get(k).and_then(serde_json::Value::as_f64);
         let (Some(z_g), Some(z_b)) = (get("z_g"), get("z_b")) else {
             return Err(scene_err(
                 "environment.uncertainty.bg",
-                "this vehicle has no z_g, z_b",
+                format!("{} has no z_g, z_b", V::NAME),
             ));
         };
-        let f = draw(&mut rng);
+        let f = factor(u, &mut rng);
         obj.insert("z_g".into(), serde_json::json!(z_b + f * (z_g - z_b)));
         factors.insert("BG".into(), f);
     }
-    let out = serde_json::from_value(value)
-        .map_err(|e| scene_err("environment.uncertainty", e.to_string()))?;
+    let out = serde_json::from_value(value).map_err(|e| scene_err(key, e.to_string()))?;
     Ok((out, factors))
 }
 
@@ -270,22 +247,27 @@ pub fn perturb_plant(
     (t, factors)
 }
 
-fn models<V: Trimmable>(
+/// The nominal steering and diving models at the trim: the paper's (eq. 14, 19) when the
+/// scene asks for them or names none and the vehicle has them, else the Jacobian blocks.
+fn models<V: BuiltIn>(
     v: &V,
     speed: f64,
-    paper: impl FnOnce(&TrimOf<V>) -> Option<(LinearModel, LinearModel)>,
-    kind: LinearModelKind,
+    kind: Option<LinearModelKind>,
 ) -> Result<(f64, Plant, Plant), SimError> {
     let t = trim(v, speed, 10.0).map_err(|e| scene_err("plant.speed", e.to_string()))?;
-    let (s, d) = match (kind, paper(&t)) {
-        (LinearModelKind::Paper, Some((s, d))) => (s, d),
-        (LinearModelKind::Paper, None) => {
+    let paper = v.paper_models(speed, t.n_rpm);
+    let (s, d) = match (kind, paper) {
+        (Some(LinearModelKind::Paper) | None, Some(p)) => (p.steering, p.diving),
+        (Some(LinearModelKind::Paper), None) => {
             return Err(scene_err(
                 "plant.model",
-                "the paper's models exist for nps-auv2 only; use model = \"jacobian\"",
+                format!(
+                    "the paper's models exist for nps-auv2 only, not {}; use model = \"jacobian\"",
+                    V::NAME
+                ),
             ));
         }
-        (LinearModelKind::Jacobian, _) => {
+        (Some(LinearModelKind::Jacobian) | None, _) => {
             let lin = linearize(v, &t).map_err(|e| scene_err("plant.speed", e.to_string()))?;
             (lin.steering(), lin.diving())
         }
@@ -293,126 +275,90 @@ fn models<V: Trimmable>(
     Ok((t.n_rpm, plant_of(&s), plant_of(&d)))
 }
 
+/// The stand-in for a nominal model a scene with only open-loop controllers does without.
+const NO_MODEL: Plant = Plant {
+    a: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    b: Vector3::new(0.0, 0.0, 0.0),
+    c: Vector3::new(0.0, 0.0, 0.0),
+};
+
+/// Builds a scenario for the vehicle type the scene names.
+struct Build<'a>(&'a Scene);
+
+impl KindVisitor for Build<'_> {
+    type Output = Result<Scenario, SimError>;
+    fn visit<V: BuiltIn>(self) -> Self::Output {
+        Scenario::build_for::<V>(self.0)
+    }
+}
+
+/// Whether every controller of the scene is open-loop (so no model needs designing).
+fn open_loop_only(scene: &Scene) -> bool {
+    scene.controllers.iter().all(|c| {
+        [&c.steering, &c.diving]
+            .into_iter()
+            .flatten()
+            .all(|s| s.kind == fathom_scene::ControllerKind::OpenLoop)
+    })
+}
+
 impl Scenario {
     /// Build the scenario; errors name the scene key they are about.
     pub fn build(scene: &Scene) -> Result<Self, SimError> {
-        let speed = scene.plant.speed;
-        let kind = scene.plant.model;
+        scene.vehicle.model.visit(Build(scene))
+    }
+
+    fn build_for<V: BuiltIn>(scene: &Scene) -> Result<Self, SimError> {
         let nonlinear = scene.plant.kind == PlantKind::Nonlinear;
         let uncertainty = scene.environment.uncertainty.filter(|u| u.percent > 0.0);
-        let mut perturbation = BTreeMap::new();
-        let (vehicle, n_trim, steering, diving) = match scene.vehicle.model {
-            VehicleModel::NpsAuv2 => {
-                let params =
-                    with_params(&NpsAuv2Params::default(), &scene.vehicle.params, "nps-auv2")?;
-                let nominal = NpsAuv2::new(params.clone(), NpsAuv2Corrections::default())
-                    .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
-                let paper = |t: &TrimOf<NpsAuv2>| {
-                    Some((
-                        nominal.paper_steering(speed, t.n_rpm),
-                        nominal.paper_diving(speed, t.n_rpm),
-                    ))
-                };
-                let (n, s, d) = models(&nominal, speed, paper, kind)?;
-                let simulated = match (nonlinear, uncertainty) {
-                    (true, Some(u)) => {
-                        let (pp, f) = perturb(&params, &u)?;
-                        perturbation = f;
-                        NpsAuv2::new(pp, NpsAuv2Corrections::default())
-                            .map_err(|e| scene_err("environment.uncertainty", e.to_string()))?
-                    }
-                    _ => nominal,
-                };
-                (AnyVehicle::NpsAuv2(simulated), n, s, d)
+        let params = with_params(&V::Params::default(), &scene.vehicle.params, V::NAME)?;
+        let physics = &scene.vehicle.physics;
+        let nominal = V::build(params.clone(), physics)
+            .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
+        let models = models(&nominal, scene.plant.speed, scene.plant.model);
+        let (n_trim, steering, diving, has_nominal) = match (models, scene.plant.propeller_rpm) {
+            (Ok((n, s, d)), _) => (n, s, d, true),
+            // Open-loop fins on the nonlinear vehicle need no trim when the propeller is given.
+            (Err(_), Some(n)) if nonlinear && open_loop_only(scene) => {
+                (n, NO_MODEL, NO_MODEL, false)
             }
-            VehicleModel::Remus100 => {
-                let params = with_params(
-                    &Remus100Params::default(),
-                    &scene.vehicle.params,
-                    "remus100",
-                )?;
-                let nominal = Remus100::new(params.clone(), Remus100Corrections::default())
-                    .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
-                let (n, s, d) = models(&nominal, speed, |_| None, kind)?;
-                let simulated = match (nonlinear, uncertainty) {
-                    (true, Some(u)) => {
-                        let (pp, f) = perturb(&params, &u)?;
-                        perturbation = f;
-                        Remus100::new(pp, Remus100Corrections::default())
-                            .map_err(|e| scene_err("environment.uncertainty", e.to_string()))?
-                    }
-                    _ => nominal,
-                };
-                (AnyVehicle::Remus100(simulated), n, s, d)
-            }
+            (Err(e), _) => return Err(e),
         };
-        let truth = if nonlinear {
-            None
-        } else {
+        let mut perturbation = BTreeMap::new();
+        let simulated = match (nonlinear, uncertainty) {
+            (true, Some(u)) => {
+                let (pp, f) = perturb::<V>(&params, &u)?;
+                perturbation = f;
+                V::build(pp, physics)
+                    .map_err(|e| scene_err("environment.uncertainty", e.to_string()))?
+            }
+            _ => nominal.clone(),
+        };
+        let truth = (!nonlinear).then(|| {
             let plane = scene.plant.plane.unwrap_or(Plane::Diving);
             let nominal = match plane {
                 Plane::Steering => steering,
                 Plane::Diving => diving,
             };
-            Some(match uncertainty {
+            match uncertainty {
                 Some(u) => {
                     let (t, f) = perturb_plant(&nominal, plane, &u);
                     perturbation = f;
                     t
                 }
                 None => nominal,
-            })
-        };
-        let hull = match &vehicle {
-            AnyVehicle::NpsAuv2(v) => {
-                HullProfile::nps_auv2(v.params().length, v.params().hull_width)
             }
-            AnyVehicle::Remus100(v) => {
-                HullProfile::myring_remus(v.params().length, v.params().diameter)
-            }
-        };
+        });
         Ok(Self {
             scene: scene.clone(),
-            vehicle,
-            hull,
+            vehicle: simulated.into(),
+            hull: nominal.hull(),
             n_trim_rpm: n_trim,
             steering,
             diving,
+            has_nominal,
             truth,
             perturbation,
         })
-    }
-}
-
-impl AnyVehicle {
-    /// The hull of `profile` compared with this vehicle's mass, buoyancy and inertia.
-    pub fn hull_check(&self, profile: &HullProfile) -> HullCheck {
-        let shape = profile.shape();
-        match self {
-            AnyVehicle::NpsAuv2(v) => {
-                let p = v.params();
-                HullCheck::new(
-                    &shape,
-                    p.rho,
-                    p.g,
-                    p.mass(),
-                    p.buoyancy,
-                    [p.i_x, p.i_y, p.i_z],
-                )
-            }
-            AnyVehicle::Remus100(v) => {
-                let p = v.params();
-                let m = p.mass();
-                let i = p.i_g();
-                HullCheck::new(
-                    &shape,
-                    p.rho,
-                    v.weight() / m,
-                    m,
-                    v.weight(),
-                    [i[(0, 0)], i[(1, 1)], i[(2, 2)]],
-                )
-            }
-        }
     }
 }

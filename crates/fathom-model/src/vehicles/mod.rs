@@ -1,8 +1,22 @@
-//! The vehicle models.
+//! The vehicle models and their registry.
+//!
+//! Adding a vehicle is a file in this folder implementing [`Vehicle`](crate::Vehicle),
+//! [`Trimmable`](crate::linearize::Trimmable) and [`BuiltIn`], and one line in the
+//! `registry!` call below. Every other layer (scene names and their suggestions, the
+//! `--vehicle` values of every command, `eval` column layouts, `check-vehicle`, the hull,
+//! the perturbation, trim and linearization) learns the vehicle from those traits.
 
 pub mod nps_auv2;
 pub mod nps_auv2_analytic;
+mod registry;
 pub mod remus100;
+
+pub use registry::{BuiltIn, KindVisitor, MassProperties, PaperModels, Physics, VehicleVisitor};
+
+registry::registry! {
+    NpsAuv2 => nps_auv2::NpsAuv2,
+    Remus100 => remus100::Remus100,
+}
 
 /// MATLAB's `sign`: -1, 0 or +1 (Rust's `f64::signum` returns +1 for +0).
 #[inline]

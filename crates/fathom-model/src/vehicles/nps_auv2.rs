@@ -905,3 +905,53 @@ impl crate::linearize::Trimmable for NpsAuv2 {
         x[16]
     }
 }
+
+impl crate::BuiltIn for NpsAuv2 {
+    type Params = NpsAuv2Params;
+    const DESCRIPTION: &'static str =
+        "NPS AUV II (Healey and Lienard 1993), MSS npsauv.m: 17 states, 5 commands";
+    const CORRECTIONS: &'static [&'static str] =
+        &["crossflow_pitch_sign", "current_frame", "eps_prop"];
+    const MASS_PARAMETERS: &'static [&'static str] = &["weight"];
+    const INERTIA_PARAMETERS: &'static [&'static str] = &["i_x", "i_y", "i_z"];
+
+    /// `eps_prop`: the propeller's `1e-10` guard in `prop = 0.012 n / (u + eps_prop)` set
+    /// to zero (docs/MODEL.md).
+    fn build(mut params: NpsAuv2Params, physics: &crate::Physics) -> Result<Self, ModelError> {
+        physics.check::<Self>()?;
+        let mut c = NpsAuv2Corrections::default();
+        if physics.wants::<Self>("crossflow_pitch_sign") {
+            c.crossflow_pitch_sign = NpsAuv2Corrections::all().crossflow_pitch_sign;
+        }
+        if physics.wants::<Self>("current_frame") {
+            c.current_frame = NpsAuv2Corrections::all().current_frame;
+        }
+        if physics.wants::<Self>("eps_prop") {
+            params.eps_prop = 0.0;
+        }
+        Self::new(params, c)
+    }
+    fn params(&self) -> &NpsAuv2Params {
+        &self.params
+    }
+    fn hull(&self) -> crate::hull::HullProfile {
+        crate::hull::HullProfile::nps_auv2(self.params.length, self.params.hull_width)
+    }
+    fn mass_properties(&self) -> crate::MassProperties {
+        let p = &self.params;
+        crate::MassProperties {
+            rho: p.rho,
+            g: p.g,
+            mass: p.mass(),
+            buoyancy: p.buoyancy,
+            inertia: [p.i_x, p.i_y, p.i_z],
+        }
+    }
+    fn paper_models(&self, speed: f64, n_rpm: f64) -> Option<crate::vehicles::PaperModels> {
+        Some(crate::vehicles::PaperModels {
+            steering: self.paper_steering(speed, n_rpm),
+            diving: self.paper_diving(speed, n_rpm),
+            diving_with_heave: self.paper_diving_with_heave(speed, n_rpm),
+        })
+    }
+}

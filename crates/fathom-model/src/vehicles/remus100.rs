@@ -553,3 +553,51 @@ impl crate::linearize::Trimmable for Remus100 {
         u[2]
     }
 }
+
+impl crate::BuiltIn for Remus100 {
+    type Params = Remus100Params;
+    const DESCRIPTION: &'static str = "REMUS 100, MSS remus100.m: 12 states, 3 commands";
+    const CORRECTIONS: &'static [&'static str] = &[
+        "speed_over_ground_squared",
+        "current_frame",
+        "uniform_density",
+    ];
+    // The density of its spheroid (MSS spheroid.m) scales mass and inertia together.
+    const MASS_PARAMETERS: &'static [&'static str] = &["rho_mass"];
+    const INERTIA_PARAMETERS: &'static [&'static str] = &[];
+
+    /// `uniform_density`: one water density, 1026 kg/m^3 (MSS mixes 1025 and 1026).
+    fn build(params: Remus100Params, physics: &crate::Physics) -> Result<Self, ModelError> {
+        physics.check::<Self>()?;
+        let mut c = Remus100Corrections::default();
+        if physics.wants::<Self>("speed_over_ground_squared") {
+            c.speed_over_ground_squared = true;
+        }
+        if physics.wants::<Self>("current_frame") {
+            c.current_frame = Remus100Corrections::all().current_frame;
+        }
+        let params = if physics.wants::<Self>("uniform_density") {
+            params.with_uniform_density(1026.0)
+        } else {
+            params
+        };
+        Self::new(params, c)
+    }
+    fn params(&self) -> &Remus100Params {
+        &self.params
+    }
+    fn hull(&self) -> crate::hull::HullProfile {
+        crate::hull::HullProfile::myring_remus(self.params.length, self.params.diameter)
+    }
+    fn mass_properties(&self) -> crate::MassProperties {
+        let m = self.params.mass();
+        let i = self.params.i_g();
+        crate::MassProperties {
+            rho: self.params.rho,
+            g: self.weight() / m,
+            mass: m,
+            buoyancy: self.weight(),
+            inertia: [i[(0, 0)], i[(1, 1)], i[(2, 2)]],
+        }
+    }
+}

@@ -8,6 +8,7 @@ mod environment;
 mod missions;
 mod paper;
 mod runner;
+mod stepping;
 mod sweep;
 mod world;
 

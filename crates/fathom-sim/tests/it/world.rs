@@ -2,7 +2,7 @@
 
 use fathom_scene::{SensorKind, SensorSpec, WorldSpec};
 use fathom_sim::SimError;
-use fathom_sim::hull::HullProfile;
+use fathom_sim::hull::{HullProfile, HullShape};
 use fathom_sim::world::World;
 
 use crate::{fixed_fins, run, scene_text};

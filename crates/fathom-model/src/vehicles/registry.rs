@@ -1,0 +1,236 @@
+//! What every built-in vehicle tells the other layers, and the registry macro that lists
+//! them once.
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use crate::ModelError;
+use crate::hull::HullProfile;
+use crate::linearize::{LinearModel, Trimmable};
+
+/// Which physics a vehicle is built with: MSS as it is (the default, so results agree with
+/// the reference to round-off), every correction of `docs/MODEL.md`, or the named ones.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Physics {
+    /// Reproduce MSS, oddities included.
+    #[default]
+    Mss,
+    /// Every correction on.
+    Corrected,
+    /// Only the named corrections (names as in the vehicle's
+    /// [`BuiltIn::CORRECTIONS`]).
+    Only(Vec<String>),
+}
+
+impl Physics {
+    /// Whether correction `name` is on. Errors on a name the vehicle does not have.
+    pub fn wants<V: BuiltIn>(&self, name: &'static str) -> bool {
+        debug_assert!(V::CORRECTIONS.contains(&name), "{name} is not listed");
+        match self {
+            Physics::Mss => false,
+            Physics::Corrected => true,
+            Physics::Only(names) => names.iter().any(|n| n == name),
+        }
+    }
+
+    /// Refuse a correction name that `V` does not have.
+    pub fn check<V: BuiltIn>(&self) -> Result<(), ModelError> {
+        if let Physics::Only(names) = self
+            && let Some(bad) = names.iter().find(|n| !V::CORRECTIONS.contains(&n.as_str()))
+        {
+            return Err(ModelError::UnknownCorrection {
+                vehicle: V::NAME,
+                name: bad.clone(),
+                known: V::CORRECTIONS.join(", "),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Mass, buoyancy and inertia of a vehicle, for checks against its hull's geometry.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MassProperties {
+    /// Water density used for the buoyancy (kg/m^3).
+    pub rho: f64,
+    /// Acceleration of gravity (m/s^2).
+    pub g: f64,
+    /// Mass m (kg).
+    pub mass: f64,
+    /// Buoyancy B (N).
+    pub buoyancy: f64,
+    /// Principal moments of inertia about the CO, `[I_x I_y I_z]` (kg m^2).
+    pub inertia: [f64; 3],
+}
+
+/// The seed paper's linear models of a vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaperModels {
+    /// Steering `[v r psi]`, seed eq. 14.
+    pub steering: LinearModel,
+    /// Diving `[q theta z]`, seed eq. 19.
+    pub diving: LinearModel,
+    /// Diving with the heave velocity kept, `[w q theta z]`.
+    pub diving_with_heave: LinearModel,
+}
+
+/// A vehicle of the registry: how it is built from parameters and which physics, and what
+/// the other layers need to know of it.
+pub trait BuiltIn: Trimmable + Clone + std::fmt::Debug + Into<super::AnyVehicle> + 'static {
+    /// Its parameters (serde, so a scene's `[vehicle.params]` can override any by name).
+    type Params: Serialize + DeserializeOwned + Default + Clone + std::fmt::Debug;
+    /// One line on the vehicle and its source, for `--help` texts.
+    const DESCRIPTION: &'static str;
+    /// The names of its corrections of MSS behaviour.
+    const CORRECTIONS: &'static [&'static str];
+    /// The parameters the `mass` uncertainty option scales.
+    const MASS_PARAMETERS: &'static [&'static str];
+    /// The parameters the `inertia` uncertainty option scales; empty when the inertia
+    /// follows from the mass.
+    const INERTIA_PARAMETERS: &'static [&'static str];
+
+    /// The vehicle with these parameters and physics.
+    fn build(params: Self::Params, physics: &Physics) -> Result<Self, ModelError>;
+    /// Its parameters.
+    fn params(&self) -> &Self::Params;
+    /// The hull outline (for contacts and drawing).
+    fn hull(&self) -> HullProfile;
+    /// Mass, buoyancy and inertia.
+    fn mass_properties(&self) -> MassProperties;
+    /// The seed paper's models from the coefficients (eq. 14, 19) at `speed` (m/s) and
+    /// propeller `n_rpm`, where the vehicle has them.
+    fn paper_models(&self, speed: f64, n_rpm: f64) -> Option<PaperModels> {
+        let _ = (speed, n_rpm);
+        None
+    }
+}
+
+/// Generic code over every built-in vehicle, given one.
+pub trait VehicleVisitor {
+    /// What the visit gives.
+    type Output;
+    /// Visit the vehicle `v`.
+    fn visit<V: BuiltIn>(self, v: &V) -> Self::Output;
+}
+
+/// Generic code over every built-in vehicle type (before one is built).
+pub trait KindVisitor {
+    /// What the visit gives.
+    type Output;
+    /// Visit the type `V`.
+    fn visit<V: BuiltIn>(self) -> Self::Output;
+}
+
+/// Lists the built-in vehicles once: `Variant => path::Type`. Generates [`VehicleKind`],
+/// [`AnyVehicle`] and the dispatch to [`VehicleVisitor`] and [`KindVisitor`].
+///
+/// [`VehicleKind`]: super::VehicleKind
+/// [`AnyVehicle`]: super::AnyVehicle
+macro_rules! registry {
+    ($($variant:ident => $ty:ty),+ $(,)?) => {
+        /// A built-in vehicle, by kind (its name in scenes and on the command line).
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum VehicleKind {
+            $(
+                #[doc = concat!("`", stringify!($ty), "`")]
+                $variant
+            ),+
+        }
+
+        /// A built vehicle of any kind.
+        #[derive(Debug, Clone)]
+        pub enum AnyVehicle {
+            $(
+                #[doc = concat!("`", stringify!($ty), "`")]
+                $variant($ty)
+            ),+
+        }
+
+        impl VehicleKind {
+            /// Every kind, in registry order.
+            pub const ALL: &'static [VehicleKind] = &[$(VehicleKind::$variant),+];
+            /// Every kind's name, in registry order.
+            pub const NAMES: &'static [&'static str] =
+                &[$(<$ty as $crate::Vehicle>::NAME),+];
+
+            /// The name (`nps-auv2`, ...).
+            pub fn name(self) -> &'static str {
+                match self { $(VehicleKind::$variant => <$ty as $crate::Vehicle>::NAME),+ }
+            }
+            /// One line on the vehicle.
+            pub fn description(self) -> &'static str {
+                match self { $(VehicleKind::$variant => <$ty as BuiltIn>::DESCRIPTION),+ }
+            }
+            /// The kind of this name.
+            pub fn from_name(name: &str) -> Option<Self> {
+                Self::ALL.iter().copied().find(|k| k.name() == name)
+            }
+            /// Generic code over the kind's type.
+            pub fn visit<R: KindVisitor>(self, r: R) -> R::Output {
+                match self { $(VehicleKind::$variant => r.visit::<$ty>()),+ }
+            }
+        }
+
+        impl AnyVehicle {
+            /// Its kind.
+            pub fn kind(&self) -> VehicleKind {
+                match self { $(AnyVehicle::$variant(_) => VehicleKind::$variant),+ }
+            }
+            /// Generic code over the vehicle.
+            pub fn visit<R: VehicleVisitor>(&self, r: R) -> R::Output {
+                match self { $(AnyVehicle::$variant(v) => r.visit(v)),+ }
+            }
+        }
+
+        $(
+            impl From<$ty> for AnyVehicle {
+                fn from(v: $ty) -> Self {
+                    AnyVehicle::$variant(v)
+                }
+            }
+        )+
+    };
+}
+
+pub(crate) use registry;
+
+impl std::fmt::Display for super::VehicleKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for super::VehicleKind {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        Self::from_name(&name).ok_or_else(|| serde::de::Error::unknown_variant(&name, Self::NAMES))
+    }
+}
+
+impl Serialize for super::VehicleKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl super::AnyVehicle {
+    /// The vehicle's name.
+    pub fn name(&self) -> &'static str {
+        self.kind().name()
+    }
+    /// The default vehicle of a kind (MSS physics, published parameters).
+    pub fn default_of(kind: super::VehicleKind) -> Self {
+        struct Default;
+        impl KindVisitor for Default {
+            type Output = super::AnyVehicle;
+            fn visit<V: BuiltIn>(self) -> super::AnyVehicle {
+                match V::build(V::Params::default(), &Physics::Mss) {
+                    Ok(v) => v.into(),
+                    Err(e) => unreachable!("the published parameters build: {e}"),
+                }
+            }
+        }
+        kind.visit(Default)
+    }
+}

@@ -1,0 +1,154 @@
+//! The plant at t = 0: the linear plane state, or the nonlinear vehicle at its trimmed
+//! operating point with the scene's initial values, moving through the water.
+
+use fathom_model::current::CurrentFrame;
+use fathom_model::kinematics::EulerTrig;
+use fathom_model::linearize::Trimmable;
+use fathom_model::vehicles::VehicleVisitor;
+use fathom_model::{BuiltIn, Plane, StateVector};
+use fathom_scene::{InitialState, Scene};
+use nalgebra::Vector3;
+
+use super::plant::{Disturbance, LinearSim, NonlinearSim, PlantSim, Stepper};
+use crate::SimError;
+use crate::environment::CurrentProcess;
+use crate::scenario::Scenario;
+
+/// The plant of a scenario, at its initial state.
+pub(crate) fn plant(sc: &Scenario) -> Result<Box<dyn PlantSim>, SimError> {
+    let scene = &sc.scene;
+    let stepper = Stepper::new(&scene.simulation)?;
+    let disturbance = Disturbance(
+        scene
+            .environment
+            .disturbance
+            .map(|d| (d.amplitude, d.omega)),
+    );
+    if let Some(truth) = sc.truth {
+        let plane = scene.plant.plane.unwrap_or(Plane::Diving);
+        return Ok(Box::new(LinearSim {
+            plane,
+            truth,
+            x: linear_initial(&scene.vehicle.initial, plane),
+            disturbance,
+            stepper,
+            fin_override: None,
+        }));
+    }
+    struct Nonlinear<'a>(&'a Scenario, Stepper, Disturbance);
+    impl VehicleVisitor for Nonlinear<'_> {
+        type Output = Box<dyn PlantSim>;
+        fn visit<V: BuiltIn>(self, v: &V) -> Self::Output {
+            nonlinear(self.0, v.clone(), self.1, self.2)
+        }
+    }
+    Ok(sc.vehicle.visit(Nonlinear(sc, stepper, disturbance)))
+}
+
+/// The plane state `[v r psi]` or `[q theta z]` from the scene's initial values.
+fn linear_initial(init: &InitialState, plane: Plane) -> Vector3<f64> {
+    match plane {
+        Plane::Steering => Vector3::new(
+            init.v.unwrap_or(0.0),
+            init.r.unwrap_or(0.0),
+            init.psi_deg.unwrap_or(0.0).to_radians(),
+        ),
+        Plane::Diving => Vector3::new(
+            init.q.unwrap_or(0.0),
+            init.theta_deg.unwrap_or(0.0).to_radians(),
+            init.z.unwrap_or(0.0),
+        ),
+    }
+}
+
+fn nonlinear<V: Trimmable + 'static>(
+    sc: &Scenario,
+    vehicle: V,
+    stepper: Stepper,
+    disturbance: Disturbance,
+) -> Box<dyn PlantSim> {
+    let (x, u) = initial_state(&vehicle, &sc.scene, sc.n_trim_rpm);
+    let currents = CurrentProcess::new(sc.scene.environment.current);
+    let x = moving_with_current(x, &sc.scene.vehicle.initial, &currents);
+    Box::new(NonlinearSim {
+        vehicle,
+        x,
+        base: u,
+        current: currents.at(0.0),
+        currents,
+        disturbance,
+        stepper,
+        overrides: Vec::new(),
+    })
+}
+
+/// The operating point at the initial speed and depth, the propeller at the plant's
+/// command, then every initial value the scene sets, by state name.
+fn initial_state<V: Trimmable>(
+    vehicle: &V,
+    scene: &Scene,
+    n_trim_rpm: f64,
+) -> (V::State, V::Command) {
+    let init = &scene.vehicle.initial;
+    let n = scene.plant.propeller_rpm.unwrap_or(n_trim_rpm);
+    let (mut x, mut u) = vehicle.operating_point(
+        init.u.unwrap_or(scene.plant.speed),
+        init.z.unwrap_or(0.0),
+        n_trim_rpm,
+    );
+    vehicle.set_propeller(&mut x, &mut u, n);
+    if let Some(n0) = init.n_rpm {
+        // The propeller state starts at n0; its command stays the plant's.
+        let mut scratch = u;
+        vehicle.set_propeller(&mut x, &mut scratch, n0);
+    }
+    let named = [
+        ("v", init.v),
+        ("w", init.w),
+        ("p", init.p),
+        ("q", init.q),
+        ("r", init.r),
+        ("x", init.x),
+        ("y", init.y),
+        ("phi", init.phi_deg.map(f64::to_radians)),
+        ("theta", init.theta_deg.map(f64::to_radians)),
+        ("psi", init.psi_deg.map(f64::to_radians)),
+    ];
+    for (name, value) in named {
+        if let (Some(v), Some(i)) = (value, V::STATE_NAMES.iter().position(|n| *n == name)) {
+            x.as_mut_slice()[i] = v;
+        }
+    }
+    for (fin, value) in [
+        (V::RUDDER, init.delta_r_deg),
+        (V::STERN_PLANE, init.delta_s_deg),
+    ] {
+        if let Some(d) = value {
+            // The fin state starts deflected; its command stays the operating point's.
+            let mut scratch = u;
+            vehicle.set_fin(&mut x, &mut scratch, fin, d.to_radians());
+        }
+    }
+    (x, u)
+}
+
+/// The vehicle starts in its trimmed motion through the water: the velocity components the
+/// scene does not set are the trim's plus the current's (MSS body form,
+/// `fathom_model::Current::body`); those it sets are over the ground, as the state is.
+fn moving_with_current<S: StateVector>(
+    mut x: S,
+    init: &InitialState,
+    currents: &CurrentProcess,
+) -> S {
+    let s = x.as_mut_slice();
+    let trig = EulerTrig::new(s[9], s[10], s[11]);
+    let (nu_c, _) = currents
+        .at(0.0)
+        .body(CurrentFrame::Mss, &trig, s[11], &Vector3::zeros());
+    for (i, set) in [init.u, init.v, init.w].into_iter().enumerate() {
+        if set.is_none() {
+            s[i] += nu_c[i];
+        }
+    }
+    x
+}

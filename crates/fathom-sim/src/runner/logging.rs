@@ -1,0 +1,67 @@
+//! What recorders are told about a scenario before its first sample.
+
+use fathom_model::Plane;
+use fathom_scene::{PlantKind, ReferenceKind, Scene};
+
+use crate::SimError;
+use crate::hull::HullShape;
+use crate::recorder::RunInfo;
+use crate::scenario::Scenario;
+use crate::world::World;
+
+/// Whether any controller set controls `plane`.
+fn plane_used(scene: &Scene, plane: Plane) -> bool {
+    scene.controllers.iter().any(|c| match plane {
+        Plane::Steering => c.steering.is_some(),
+        Plane::Diving => c.diving.is_some(),
+    })
+}
+
+/// The waypoint path in NED at the constant depth reference (or the initial depth); empty
+/// when the scene follows none.
+fn reference_path(scene: &Scene) -> Vec<[f64; 3]> {
+    match &scene.reference.steering {
+        Some(r) if r.kind == ReferenceKind::Waypoints && scene.plant.kind != PlantKind::Linear => {
+            let z = scene
+                .reference
+                .diving
+                .as_ref()
+                .filter(|d| d.kind == ReferenceKind::Constant)
+                .map_or(scene.vehicle.initial.z.unwrap_or(0.0), |d| d.at(0.0));
+            r.waypoints.iter().map(|w| [w[0], w[1], z]).collect()
+        }
+        _ => Vec::new(),
+    }
+}
+
+/// The run's description. `drawn`: recorders will draw it, so the hull mesh and the
+/// world's geometry are built (the convex hull takes milliseconds, which a sweep of many
+/// runs without recorders does not pay).
+pub(crate) fn run_info(sc: &Scenario, drawn: bool) -> Result<RunInfo, SimError> {
+    let scene = &sc.scene;
+    let linear = scene.plant.kind == PlantKind::Linear;
+    let (hull, world) = if drawn && !linear {
+        let hull_shape = sc.hull.shape();
+        let (v, t) = hull_shape.to_trimesh();
+        let hull = (v.iter().map(|p| [p.x, p.y, p.z]).collect(), t);
+        // Built here for its geometry; each run builds its own (contact and sensor state).
+        let world = match &scene.world {
+            Some(w) => Some(World::new(w, hull_shape)?.geometry().clone()),
+            None => None,
+        };
+        (hull, world)
+    } else {
+        ((Vec::new(), Vec::new()), None)
+    };
+    Ok(RunInfo {
+        scene: scene.name.clone(),
+        vehicle: sc.vehicle.name(),
+        hull,
+        world,
+        reference_path: reference_path(scene),
+        runs: scene.controllers.iter().map(|c| c.name.clone()).collect(),
+        steering: plane_used(scene, Plane::Steering),
+        diving: plane_used(scene, Plane::Diving),
+        linear,
+    })
+}

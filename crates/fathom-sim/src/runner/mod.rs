@@ -1,0 +1,471 @@
+//! The closed-loop runner.
+//!
+//! A [`Run`] is one controller set of a [`Scenario`], stepped one integration step at a
+//! time; [`run`] steps every set of a scenario to its end and streams the samples to the
+//! recorders. Between steps a caller (an example, the Python package, a learning agent) can
+//! read the time, the plant state and every plane's signals, and override a command for the
+//! next step.
+//!
+//! One [`Run::step`] at step index k (t = k h):
+//! 1. at a control instant: each plane's controller (or its override) -> fin limits; then
+//!    the lumped uncertainty, the raw reference (time, waypoints or altitude), the metrics,
+//!    and the prefilter stepped over the control period;
+//! 2. at a logging instant (and at the end): a [`Sample`] to every recorder;
+//! 3. the plant advanced over `[t, t + h)` with the commands held (zero-order hold at the
+//!    step's start time, as MSS-style RK4 loops do), its state checked, and the world moved
+//!    to the new pose (contacts, then the sensors).
+
+mod controllers;
+mod initial;
+mod logging;
+mod plane_loop;
+mod plant;
+mod world_sync;
+
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use fathom_model::{PerPlane, Plane};
+use nalgebra::Vector3;
+
+use crate::SimError;
+use crate::hull::HullShape;
+use crate::metrics::{CrossTrackAccumulator, RunMetrics};
+use crate::recorder::{PlaneSample, Recorder, Sample};
+use crate::scenario::Scenario;
+use crate::world::{Contact, World};
+use plane_loop::{PlaneLoop, Surroundings};
+use plant::PlantSim;
+
+/// What a run of a scenario gives: per controller set its metrics, and the failures.
+#[derive(Debug)]
+pub struct RunOutcome {
+    /// Metrics per controller set (also for a run that stopped early: up to that time).
+    pub metrics: Vec<RunMetrics>,
+    /// Runs that stopped early, and why.
+    pub failures: Vec<SimError>,
+    /// Integration steps taken, all runs together.
+    pub steps: u64,
+}
+
+/// How one controller set's run ended.
+#[derive(Debug)]
+pub struct SetOutcome {
+    /// Its metrics up to where it ended.
+    pub metrics: RunMetrics,
+    /// Why it stopped early, if it did.
+    pub failure: Option<SimError>,
+    /// Integration steps taken.
+    pub steps: u64,
+}
+
+/// The step, control and logging rates of a scene, in steps.
+#[derive(Debug, Clone, Copy)]
+struct Clock {
+    /// Integration step (s).
+    h: f64,
+    /// Steps per control period.
+    every_control: u64,
+    /// Steps per logging interval.
+    every_log: u64,
+    /// Steps of the whole run.
+    n_steps: u64,
+}
+
+impl Clock {
+    fn new(sc: &Scenario) -> Self {
+        let sim = &sc.scene.simulation;
+        let h = sim.step;
+        Self {
+            h,
+            every_control: ((sim.control_period() / h).round() as u64).max(1),
+            every_log: ((1.0 / (sc.scene.output.log_rate * h)).round() as u64).max(1),
+            n_steps: (sim.duration / h).round() as u64,
+        }
+    }
+    fn t(&self, k: u64) -> f64 {
+        k as f64 * self.h
+    }
+}
+
+/// One controller set of a scenario, stepped from outside.
+///
+/// ```
+/// # use fathom_sim::{Run, Scenario};
+/// # let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/demo.toml")).unwrap();
+/// # let scene = fathom_scene::SceneSource::new("demo.toml", text).parse().unwrap();
+/// let sc = Scenario::build(&scene)?;
+/// let mut run = Run::new(&sc, 0)?;
+/// while run.t() < 5.0 {
+///     run.set_plane_command(fathom_model::Plane::Steering, 0.1); // hard over to port
+///     run.step(&mut [])?;
+/// }
+/// // The rudder turned the vehicle to port (psi decreases, MSS sign convention).
+/// assert!(run.plane_state(fathom_model::Plane::Steering).unwrap()[2] < 0.0);
+/// # Ok::<(), fathom_sim::SimError>(())
+/// ```
+pub struct Run {
+    name: String,
+    plant: Box<dyn PlantSim>,
+    loops: Vec<PlaneLoop>,
+    world: Option<World>,
+    clock: Clock,
+    k: u64,
+    collisions: Vec<Contact>,
+    cross_track: CrossTrackAccumulator,
+    failure: Option<SimError>,
+    done: bool,
+}
+
+impl Run {
+    /// The run of controller set `set` (index into the scene's `[[controller]]`), at t = 0.
+    pub fn new(sc: &Scenario, set: usize) -> Result<Self, SimError> {
+        let spec = &sc.scene.controllers[set];
+        let plant = initial::plant(sc)?;
+        let world = match (&sc.scene.world, plant.vehicle()) {
+            (Some(w), Some(v)) => {
+                let mut world = World::new(w, sc.hull.shape())?;
+                world.set_pose(&v.eta);
+                world.scan(0.0);
+                Some(world)
+            }
+            _ => None,
+        };
+        let mut loops = Vec::new();
+        for (plane, controller) in [
+            (Plane::Steering, &spec.steering),
+            (Plane::Diving, &spec.diving),
+        ] {
+            if let Some(c) = controller {
+                let x0 = plant.plane_state(plane);
+                loops.push(PlaneLoop::new(sc, set, plane, c, x0, world.as_ref())?);
+            }
+        }
+        Ok(Self {
+            name: spec.name.clone(),
+            plant,
+            loops,
+            world,
+            clock: Clock::new(sc),
+            k: 0,
+            collisions: Vec::new(),
+            cross_track: CrossTrackAccumulator::default(),
+            failure: None,
+            done: false,
+        })
+    }
+
+    /// The controller set's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// Simulated time (s).
+    pub fn t(&self) -> f64 {
+        self.clock.t(self.k)
+    }
+    /// Integration steps taken.
+    pub fn step_index(&self) -> u64 {
+        self.k
+    }
+    /// Integration steps of the whole run.
+    pub fn total_steps(&self) -> u64 {
+        self.clock.n_steps
+    }
+    /// `true` once the run reached its duration or stopped early.
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+    /// Why the run stopped early, once it has.
+    pub fn failure(&self) -> Option<&SimError> {
+        self.failure.as_ref()
+    }
+    /// The whole plant state (the vehicle's, or the linear plane state), SI units.
+    pub fn state(&self) -> &[f64] {
+        self.plant.state()
+    }
+    /// Names of the state components.
+    pub fn state_names(&self) -> &'static [&'static str] {
+        self.plant.state_names()
+    }
+    /// Names of the plant's command channels (as [`Run::set_command`] takes them).
+    pub fn command_names(&self) -> &'static [&'static str] {
+        self.plant.command_names()
+    }
+    /// The plane state `[v r psi]` or `[q theta z]`, when the plant has that plane.
+    pub fn plane_state(&self, plane: Plane) -> Option<Vector3<f64>> {
+        let linear_other =
+            self.plant.vehicle().is_none() && !self.loops.iter().any(|l| l.plane == plane);
+        (!linear_other).then(|| self.plant.plane_state(plane))
+    }
+    /// A controlled plane's signals now (state, reference, commands, sigma, e, e_hat).
+    pub fn plane(&self, plane: Plane) -> Option<PlaneSample> {
+        let l = self.loops.iter().find(|l| l.plane == plane)?;
+        Some(l.sample(self.plant.plane_state(plane)))
+    }
+    /// The vehicle's pose, velocities and actuators (nonlinear plant).
+    pub fn vehicle(&self) -> Option<crate::VehicleSample> {
+        self.plant.vehicle()
+    }
+
+    /// Command the fin of a controlled `plane` to `delta` (rad) for the next step instead
+    /// of its controller. The fin limits still apply; at a control instant the controller
+    /// is told the applied value (so its integrators and estimates follow it).
+    /// Returns `false` when the run has no controller on that plane.
+    pub fn set_plane_command(&mut self, plane: Plane, delta: f64) -> bool {
+        match self.loops.iter_mut().find(|l| l.plane == plane) {
+            Some(l) => {
+                l.command_override = Some(delta);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Hold `value` on the plant's command channel `name` (one of
+    /// [`Run::command_names`], in its unit) over the next step, over whatever the planes
+    /// and the scene set. Returns `false` for an unknown channel.
+    pub fn set_command(&mut self, name: &str, value: f64) -> bool {
+        match self.command_names().iter().position(|n| *n == name) {
+            Some(i) => {
+                self.plant.override_command(i, value);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Stop the run here (Ctrl-C): it ends as interrupted at the current time.
+    pub fn interrupt(&mut self) {
+        if !self.done {
+            self.failure = Some(SimError::Interrupted { t_secs: self.t() });
+            self.done = true;
+        }
+    }
+
+    /// One integration step (see the module docs); samples and events go to `recorders`.
+    /// A run that diverges or hits something stops (see [`Run::failure`]); `Err` is for a
+    /// recorder that failed.
+    pub fn step(&mut self, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
+        if self.done {
+            return Ok(());
+        }
+        let t = self.t();
+        if self.k.is_multiple_of(self.clock.every_control) {
+            self.control(t);
+        } else {
+            self.loops.iter_mut().for_each(PlaneLoop::hold_override);
+        }
+        if self.k.is_multiple_of(self.clock.every_log) || self.k == self.clock.n_steps {
+            self.log(t, recorders)?;
+        }
+        if self.failure.is_some() || self.k == self.clock.n_steps {
+            self.done = true;
+            return Ok(());
+        }
+        self.advance(t, recorders)
+    }
+
+    fn fins(&self) -> PerPlane<f64> {
+        let mut fins = PerPlane::default();
+        for l in &self.loops {
+            fins[l.plane] = l.u;
+        }
+        fins
+    }
+
+    /// A control instant: every plane's command first, then what each plane observes.
+    fn control(&mut self, t: f64) {
+        for l in self.loops.iter_mut() {
+            l.command(t, self.plant.plane_state(l.plane));
+        }
+        let fins = self.fins();
+        let vehicle = self.plant.vehicle();
+        for l in self.loops.iter_mut() {
+            let x = self.plant.plane_state(l.plane);
+            let rate = match self.plant.plane_rate(l.plane, fins, t) {
+                Ok(rate) => Some(rate),
+                Err(e) => {
+                    self.failure = Some(SimError::Model {
+                        run: self.name.clone(),
+                        t_secs: t,
+                        source: e,
+                    });
+                    None
+                }
+            };
+            let around = Surroundings {
+                vehicle,
+                world: self.world.as_ref(),
+                cross_track: &mut self.cross_track,
+            };
+            l.observe(t, x, rate, around);
+        }
+    }
+
+    fn log(&self, t: f64, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
+        let mut sample = self.bare_sample(t);
+        for l in &self.loops {
+            let s = Some(l.sample(self.plant.plane_state(l.plane)));
+            match l.plane {
+                Plane::Steering => sample.steering = s,
+                Plane::Diving => sample.diving = s,
+            }
+        }
+        self.record(&sample, recorders)
+    }
+
+    /// The sample without plane signals: the vehicle and the sensors' latest ranges.
+    fn bare_sample(&self, t: f64) -> Sample {
+        Sample {
+            t,
+            step: self.k,
+            steering: None,
+            diving: None,
+            vehicle: self.plant.vehicle(),
+            ranges: self
+                .world
+                .as_ref()
+                .map_or_else(Vec::new, |w| w.ranges().to_vec()),
+        }
+    }
+
+    fn record(&self, sample: &Sample, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
+        for r in recorders.iter_mut() {
+            r.record(&self.name, sample)?;
+        }
+        Ok(())
+    }
+
+    /// Stop with `failure`, recording the state where it happened (without the plane
+    /// signals, which belong to control instants).
+    fn stop_at(
+        &mut self,
+        failure: SimError,
+        ranges: bool,
+        recorders: &mut [&mut dyn Recorder],
+    ) -> Result<(), SimError> {
+        let mut sample = self.bare_sample(self.t());
+        if !ranges {
+            sample.ranges.clear();
+        }
+        self.failure = Some(failure);
+        self.done = true;
+        self.record(&sample, recorders)
+    }
+
+    /// The plant over `[t, t + h)`, the state check, and the world at the new pose.
+    fn advance(&mut self, t: f64, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
+        if let Err(e) = self.plant.step(t, self.clock.h, self.fins()) {
+            self.failure = Some(SimError::Model {
+                run: self.name.clone(),
+                t_secs: t,
+                source: e,
+            });
+            self.done = true;
+            return Ok(());
+        }
+        self.k += 1;
+        let t = self.t();
+        if let Err((reason, state)) = self.plant.check() {
+            let run = self.name.clone();
+            let failure = SimError::Diverged {
+                run,
+                t_secs: t,
+                reason,
+                state,
+            };
+            return self.stop_at(failure, false, recorders);
+        }
+        if let (Some(w), Some(v)) = (self.world.as_mut(), self.plant.vehicle()) {
+            let hit = world_sync::follow(w, &v, t, &self.name, recorders, &mut self.collisions)?;
+            if let Some(failure) = hit {
+                return self.stop_at(failure, true, recorders);
+            }
+        }
+        Ok(())
+    }
+
+    /// The run's metrics and how it ended.
+    pub fn finish(self) -> SetOutcome {
+        let t_end = self.t();
+        let mut metrics = RunMetrics {
+            controller: self.name,
+            steering: None,
+            diving: None,
+            simulated_secs: t_end,
+            collisions: self.collisions,
+            cross_track: self.cross_track.finish(),
+        };
+        for l in &self.loops {
+            let m = Some(l.acc.finish(t_end));
+            match l.plane {
+                Plane::Steering => metrics.steering = m,
+                Plane::Diving => metrics.diving = m,
+            }
+        }
+        SetOutcome {
+            metrics,
+            failure: self.failure,
+            steps: self.k,
+        }
+    }
+}
+
+/// Run every controller set of the scenario, streaming samples to the recorders.
+///
+/// A run that diverges stops there (its samples up to that time are kept, and an event
+/// says why); the other runs go on. `stop` is polled every 1000 steps (Ctrl-C).
+pub fn run(
+    sc: &Scenario,
+    recorders: &mut [&mut dyn Recorder],
+    stop: &AtomicBool,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<RunOutcome, SimError> {
+    let info = logging::run_info(sc, !recorders.is_empty())?;
+    for r in recorders.iter_mut() {
+        r.begin(&info)?;
+    }
+    let clock = Clock::new(sc);
+    let total = clock.n_steps * sc.scene.controllers.len() as u64;
+    let mut outcome = RunOutcome {
+        metrics: Vec::new(),
+        failures: Vec::new(),
+        steps: 0,
+    };
+    for ci in 0..sc.scene.controllers.len() {
+        let offset = ci as u64 * clock.n_steps;
+        let mut run = Run::new(sc, ci)?;
+        while !run.is_done() {
+            if run.step_index().is_multiple_of(1000) {
+                progress(offset + run.step_index(), total);
+                if stop.load(Ordering::Relaxed) {
+                    run.interrupt();
+                    break;
+                }
+            }
+            run.step(recorders)?;
+        }
+        progress(offset + run.step_index(), total);
+        let name = run.name().to_owned();
+        let SetOutcome {
+            metrics,
+            failure,
+            steps,
+        } = run.finish();
+        outcome.steps += steps;
+        outcome.metrics.push(metrics);
+        if let Some(f) = failure {
+            for r in recorders.iter_mut() {
+                r.event(&name, clock.t(steps), &f.to_string())?;
+            }
+            let interrupted = matches!(f, SimError::Interrupted { .. });
+            outcome.failures.push(f);
+            if interrupted {
+                break;
+            }
+        }
+    }
+    for r in recorders.iter_mut() {
+        r.finish()?;
+    }
+    Ok(outcome)
+}

@@ -1,0 +1,259 @@
+//! One plane's closed loop: where its raw reference comes from (time, waypoints, altitude),
+//! the prefilter that turns it into `x_d`, the controller, the fin limits, the lumped
+//! uncertainty it faces, and its metrics.
+
+use fathom_control::{
+    Controller, DivingPrefilter, FinLimits, Measurement, Plant, SteeringPrefilter,
+};
+use fathom_model::Plane;
+use fathom_scene::{ControllerSpec, Reference, ReferenceKind};
+use nalgebra::{RowVector3, Vector3};
+
+use crate::SimError;
+use crate::guidance::{Los, altitude_depth};
+use crate::metrics::{CrossTrackAccumulator, PlaneAccumulator};
+use crate::recorder::{PlaneSample, VehicleSample};
+use crate::scenario::Scenario;
+use crate::world::World;
+
+/// Default prefilter bandwidths (rad/s): steering 0.5, diving 0.25 (docs/PAPER.md).
+const OMEGA_STEERING: f64 = 0.5;
+const OMEGA_DIVING: f64 = 0.25;
+
+/// Where a plane's raw reference comes from.
+enum Guidance {
+    /// `Reference::at(t)`, or hold the initial output when there is no reference.
+    Time(Option<Box<Reference>>),
+    /// Line-of-sight steering along waypoints.
+    Los(Los),
+    /// Terrain following: altitude (m) on the ray `ray` of the world's ranges.
+    Altitude { altitude: f64, ray: usize },
+}
+
+impl Guidance {
+    fn new(
+        reference: Option<&Reference>,
+        key: &str,
+        sc: &Scenario,
+        world: Option<&World>,
+    ) -> Result<Self, SimError> {
+        Ok(match reference {
+            Some(r) if r.kind == ReferenceKind::Waypoints => {
+                let lookahead = r.lookahead.unwrap_or(2.0 * sc.hull.length());
+                let acceptance = r.acceptance.unwrap_or(lookahead);
+                Guidance::Los(Los::new(r.waypoints.clone(), lookahead, acceptance))
+            }
+            Some(r) if r.kind == ReferenceKind::Altitude => Guidance::Altitude {
+                altitude: r.value.unwrap_or(0.0),
+                ray: world
+                    .and_then(|w| w.altimeter_ray(r.sensor.as_deref()))
+                    .ok_or_else(|| SimError::Scene {
+                        key: format!("{key}.sensor"),
+                        message: "no altimeter".into(),
+                    })?,
+            },
+            other => Guidance::Time(other.cloned().map(Box::new)),
+        })
+    }
+}
+
+/// The fourth-order reference prefilter of the plane.
+enum Prefilter {
+    Steering(SteeringPrefilter),
+    Diving(DivingPrefilter),
+}
+
+impl Prefilter {
+    fn reference(&self) -> (Vector3<f64>, Vector3<f64>) {
+        match self {
+            Prefilter::Steering(p) => p.reference(),
+            Prefilter::Diving(p) => p.reference(),
+        }
+    }
+    fn step(&mut self, r: f64, dt: f64) {
+        match self {
+            Prefilter::Steering(p) => p.step(r, dt),
+            Prefilter::Diving(p) => p.step(r, dt),
+        }
+    }
+}
+
+/// What a plane loop reads of the rest of the run at a control instant.
+pub(crate) struct Surroundings<'a> {
+    pub vehicle: Option<VehicleSample>,
+    pub world: Option<&'a World>,
+    pub cross_track: &'a mut CrossTrackAccumulator,
+}
+
+/// A plane's closed loop.
+pub(crate) struct PlaneLoop {
+    pub plane: Plane,
+    ctrl: Box<dyn Controller>,
+    limits: FinLimits,
+    nominal: Plant,
+    surface: Option<RowVector3<f64>>,
+    prefilter: Prefilter,
+    guidance: Guidance,
+    period: f64,
+    /// The raw reference of the latest control step.
+    y_ref: f64,
+    /// The fin command held over the steps (rad), after limits.
+    pub u: f64,
+    u_cmd: f64,
+    e: f64,
+    /// A command set from outside for the next step (rad, before limits).
+    pub command_override: Option<f64>,
+    pub acc: PlaneAccumulator,
+}
+
+impl PlaneLoop {
+    /// The loop of `plane` under `spec`, starting from the plane state `x0`.
+    pub fn new(
+        sc: &Scenario,
+        ci: usize,
+        plane: Plane,
+        spec: &ControllerSpec,
+        x0: Vector3<f64>,
+        world: Option<&World>,
+    ) -> Result<Self, SimError> {
+        let scene = &sc.scene;
+        let period = scene.simulation.control_period();
+        let key = format!("controller[{ci}].{plane}");
+        let nominal = match plane {
+            Plane::Steering => sc.steering,
+            Plane::Diving => sc.diving,
+        };
+        let (ctrl, surface) = super::controllers::build(&key, spec, &nominal, period)?;
+        let reference = match plane {
+            Plane::Steering => scene.reference.steering.as_ref(),
+            Plane::Diving => scene.reference.diving.as_ref(),
+        };
+        let omega = reference.and_then(|r| r.prefilter_omega);
+        let stepwise = reference
+            .is_none_or(|r| matches!(r.kind, ReferenceKind::Constant | ReferenceKind::Steps));
+        let prefilter = match plane {
+            Plane::Steering => Prefilter::Steering(SteeringPrefilter::new(
+                omega.unwrap_or(OMEGA_STEERING),
+                x0[2],
+                nominal,
+            )),
+            Plane::Diving => Prefilter::Diving(DivingPrefilter::new(
+                omega.unwrap_or(OMEGA_DIVING),
+                x0[2],
+                scene.plant.speed,
+            )),
+        };
+        let guidance = Guidance::new(reference, &format!("reference.{plane}"), sc, world)?;
+        let limits = FinLimits {
+            max: spec.fin_max(),
+            rate: spec.fin_rate_deg.map_or(f64::INFINITY, f64::to_radians),
+        };
+        Ok(Self {
+            plane,
+            ctrl,
+            limits,
+            nominal,
+            surface,
+            prefilter,
+            guidance,
+            period,
+            y_ref: x0[2],
+            u: 0.0,
+            u_cmd: 0.0,
+            e: 0.0,
+            command_override: None,
+            acc: PlaneAccumulator::new(scene.output.settle, period, limits.max, stepwise),
+        })
+    }
+
+    /// The control instant `t`: the controller's command, the fin limits, and the
+    /// controller told what was applied (an override replaces the command).
+    pub fn command(&mut self, t: f64, x: Vector3<f64>) {
+        let (x_d, x_d_dot) = self.prefilter.reference();
+        let m = Measurement {
+            t,
+            x,
+            x_d,
+            x_d_dot,
+            output: Plane::OUTPUT,
+        };
+        self.u_cmd = self.ctrl.command(&m);
+        let wanted = self.command_override.take().unwrap_or(self.u_cmd);
+        self.u = self.limits.apply(wanted, self.u, self.period);
+        self.ctrl.applied(&m, self.u);
+    }
+
+    /// Between control instants: an override is held, within the fin's magnitude limit.
+    pub fn hold_override(&mut self) {
+        if let Some(u) = self.command_override.take() {
+            self.u = u.clamp(-self.limits.max, self.limits.max);
+        }
+    }
+
+    /// After every plane has its command: the true lumped uncertainty (what the nominal
+    /// model does not explain of the true plane rate `rate`; zero when the model failed),
+    /// the raw reference, the metrics, and the prefilter stepped over the control period.
+    pub fn observe(
+        &mut self,
+        t: f64,
+        x: Vector3<f64>,
+        rate: Option<Vector3<f64>>,
+        around: Surroundings,
+    ) {
+        let residual = rate.map_or_else(Vector3::zeros, |r| r - self.nominal.xdot(&x, self.u));
+        // Projected through S (or onto b for controllers without a surface).
+        self.e = match self.surface {
+            Some(s) => (s * residual)[0] / (s * self.nominal.b)[0],
+            None => self.nominal.b.dot(&residual) / self.nominal.b.norm_squared(),
+        };
+        self.y_ref = self.raw_reference(t, x, around);
+        let (x_d, _) = self.prefilter.reference();
+        let sample = self.sample_with(x, x_d);
+        self.acc.add(t, &sample);
+        self.prefilter.step(self.y_ref, self.period);
+    }
+
+    fn raw_reference(&mut self, t: f64, x: Vector3<f64>, around: Surroundings) -> f64 {
+        match &mut self.guidance {
+            Guidance::Time(r) => r.as_ref().map_or(x[2], |r| r.at(t)),
+            Guidance::Los(los) => match around.vehicle {
+                Some(v) => {
+                    let psi_d = los.heading(v.eta[0], v.eta[1], v.eta[5]);
+                    around.cross_track.add(los.cross_track(v.eta[0], v.eta[1]));
+                    psi_d
+                }
+                None => self.y_ref,
+            },
+            Guidance::Altitude { altitude, ray } => {
+                let range = around
+                    .world
+                    .and_then(|w| w.ranges().get(*ray).copied())
+                    .unwrap_or(f64::NAN);
+                match around.vehicle {
+                    Some(v) => altitude_depth(v.eta[2], v.eta[3], v.eta[4], range, *altitude)
+                        .unwrap_or(self.y_ref),
+                    None => self.y_ref,
+                }
+            }
+        }
+    }
+
+    /// The plane's signals for the plane state `x`, against the prefilter's current `x_d`.
+    pub fn sample(&self, x: Vector3<f64>) -> PlaneSample {
+        self.sample_with(x, self.prefilter.reference().0)
+    }
+
+    fn sample_with(&self, x: Vector3<f64>, x_d: Vector3<f64>) -> PlaneSample {
+        let sig = self.ctrl.signals();
+        PlaneSample {
+            x: [x[0], x[1], x[2]],
+            x_d: [x_d[0], x_d[1], x_d[2]],
+            y_ref: self.y_ref,
+            u_cmd: self.u_cmd,
+            u: self.u,
+            sigma: sig.sigma.unwrap_or(f64::NAN),
+            e: self.e,
+            e_hat: sig.e_hat.unwrap_or(f64::NAN),
+        }
+    }
+}

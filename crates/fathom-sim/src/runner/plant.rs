@@ -1,0 +1,275 @@
+//! The plant side of a run: a linear plane model or the nonlinear vehicle, integrated over
+//! each step with the scene's integrator and the commands held (zero-order hold).
+
+use fathom_control::Plant;
+use fathom_model::linearize::Trimmable;
+use fathom_model::{Current, Dopri5, Integrator, ModelError, PerPlane, Plane, Rk4, StateVector};
+use fathom_scene::{IntegratorKind, SimulationSpec};
+use nalgebra::Vector3;
+
+use crate::SimError;
+use crate::environment::CurrentProcess;
+use crate::recorder::VehicleSample;
+
+/// The matched disturbance `d(t) = a sin(omega t)` added to every fin input (seed eq. 56,
+/// Assumption 1); zero when the scene has none.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Disturbance(pub Option<(f64, f64)>);
+
+impl Disturbance {
+    fn at(&self, t: f64) -> f64 {
+        self.0.map_or(0.0, |(a, w)| a * (w * t).sin())
+    }
+}
+
+/// What the runner needs of a plant.
+pub(crate) trait PlantSim: Send {
+    /// The plane state `[v r psi]` or `[q theta z]`.
+    fn plane_state(&self, plane: Plane) -> Vector3<f64>;
+    /// The true plane state derivative for the fin inputs (rad) at `t`.
+    fn plane_rate(
+        &self,
+        plane: Plane,
+        fins: PerPlane<f64>,
+        t: f64,
+    ) -> Result<Vector3<f64>, ModelError>;
+    /// Advance by `h` with the fins (and any overridden command channels) held.
+    fn step(&mut self, t: f64, h: f64, fins: PerPlane<f64>) -> Result<(), ModelError>;
+    /// The vehicle pose, if there is one.
+    fn vehicle(&self) -> Option<VehicleSample>;
+    /// `Err((reason, state))` when the state left sane bounds.
+    fn check(&self) -> Result<(), (String, String)>;
+    /// The whole plant state.
+    fn state(&self) -> &[f64];
+    /// Names of the state components.
+    fn state_names(&self) -> &'static [&'static str];
+    /// Names of the command channels a caller can override.
+    fn command_names(&self) -> &'static [&'static str];
+    /// Hold `value` on the command channel `index` over the next step only.
+    fn override_command(&mut self, index: usize, value: f64);
+}
+
+/// One of the model's integrators, as the scene chose.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Stepper {
+    Rk4(Rk4),
+    Dopri5(Dopri5),
+}
+
+impl Stepper {
+    pub(crate) fn new(sim: &SimulationSpec) -> Result<Self, SimError> {
+        let scene_err = |key: &str, e: ModelError| SimError::Scene {
+            key: key.into(),
+            message: e.to_string(),
+        };
+        Ok(match sim.integrator {
+            IntegratorKind::Rk4 => {
+                Stepper::Rk4(Rk4::new(sim.step).map_err(|e| scene_err("simulation.step", e))?)
+            }
+            IntegratorKind::Dopri5 => Stepper::Dopri5(
+                Dopri5::new(sim.rtol, sim.atol, sim.step)
+                    .map_err(|e| scene_err("simulation.rtol", e))?,
+            ),
+        })
+    }
+
+    fn advance<S: StateVector>(
+        &mut self,
+        f: impl FnMut(f64, &S) -> Result<S, ModelError>,
+        t: f64,
+        x: &S,
+        h: f64,
+    ) -> Result<S, ModelError> {
+        Ok(match self {
+            Stepper::Rk4(s) => s.advance(f, t, x, h)?.0,
+            Stepper::Dopri5(s) => s.advance(f, t, x, h)?.0,
+        })
+    }
+}
+
+/// A linear plane model `x_dot = A x + b (u + d)` (seed eq. 14 or 19).
+pub(crate) struct LinearSim {
+    pub plane: Plane,
+    pub truth: Plant,
+    pub x: Vector3<f64>,
+    pub disturbance: Disturbance,
+    pub stepper: Stepper,
+    /// A fin command set from outside for the next step.
+    pub fin_override: Option<f64>,
+}
+
+impl PlantSim for LinearSim {
+    fn plane_state(&self, _plane: Plane) -> Vector3<f64> {
+        self.x
+    }
+    fn plane_rate(
+        &self,
+        _plane: Plane,
+        fins: PerPlane<f64>,
+        t: f64,
+    ) -> Result<Vector3<f64>, ModelError> {
+        Ok(self
+            .truth
+            .xdot(&self.x, fins[self.plane] + self.disturbance.at(t)))
+    }
+    fn step(&mut self, t: f64, h: f64, fins: PerPlane<f64>) -> Result<(), ModelError> {
+        let u = self.fin_override.take().unwrap_or(fins[self.plane]);
+        let (truth, d) = (&self.truth, self.disturbance);
+        let f = |t: f64, x: &Vector3<f64>| Ok(truth.xdot(x, u + d.at(t)));
+        self.x = self.stepper.advance(f, t, &self.x, h)?;
+        Ok(())
+    }
+    fn vehicle(&self) -> Option<VehicleSample> {
+        None
+    }
+    fn check(&self) -> Result<(), (String, String)> {
+        if self.x.iter().all(|v| v.is_finite() && v.abs() < 1e6) {
+            Ok(())
+        } else {
+            Err((
+                "the linear plant state left |x| < 1e6".into(),
+                format!("x = [{}, {}, {}]", self.x[0], self.x[1], self.x[2]),
+            ))
+        }
+    }
+    fn state(&self) -> &[f64] {
+        self.x.as_slice()
+    }
+    fn state_names(&self) -> &'static [&'static str] {
+        match self.plane {
+            Plane::Steering => &["v", "r", "psi"],
+            Plane::Diving => &["q", "theta", "z"],
+        }
+    }
+    fn command_names(&self) -> &'static [&'static str] {
+        match self.plane {
+            Plane::Steering => &["delta_r"],
+            Plane::Diving => &["delta_s"],
+        }
+    }
+    fn override_command(&mut self, _index: usize, value: f64) {
+        self.fin_override = Some(value);
+    }
+}
+
+/// The nonlinear 6-DOF vehicle in a current.
+pub(crate) struct NonlinearSim<V: Trimmable> {
+    pub vehicle: V,
+    pub x: V::State,
+    /// The commands of the channels no plane controls (the propeller).
+    pub base: V::Command,
+    /// The current over the step being taken (from `currents`).
+    pub current: Current,
+    pub currents: CurrentProcess,
+    pub disturbance: Disturbance,
+    pub stepper: Stepper,
+    /// Command channels set from outside for the next step.
+    pub overrides: Vec<(usize, f64)>,
+}
+
+impl<V: Trimmable> NonlinearSim<V> {
+    /// The command vector: the base, the fins (plus the matched disturbance) and overrides.
+    fn command(&self, fins: PerPlane<f64>, t: f64) -> V::Command {
+        let d = self.disturbance.at(t);
+        let mut u = self.base;
+        self.vehicle
+            .set_fin_command(&mut u, V::RUDDER, fins.steering + d);
+        self.vehicle
+            .set_fin_command(&mut u, V::STERN_PLANE, fins.diving + d);
+        for &(i, v) in &self.overrides {
+            u.as_mut_slice()[i] = v;
+        }
+        u
+    }
+
+    fn state_text(&self) -> String {
+        V::STATE_NAMES
+            .iter()
+            .zip(self.x.as_slice())
+            .map(|(n, v)| format!("{n} = {v:.6}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+impl<V: Trimmable + 'static> PlantSim for NonlinearSim<V> {
+    fn plane_state(&self, plane: Plane) -> Vector3<f64> {
+        plane.of(&self.x)
+    }
+    fn plane_rate(
+        &self,
+        plane: Plane,
+        fins: PerPlane<f64>,
+        t: f64,
+    ) -> Result<Vector3<f64>, ModelError> {
+        let xd = self
+            .vehicle
+            .xdot(&self.x, &self.command(fins, t), &self.current)?;
+        Ok(plane.of(&xd))
+    }
+    fn step(&mut self, t: f64, h: f64, fins: PerPlane<f64>) -> Result<(), ModelError> {
+        let u = self.command(fins, t);
+        self.overrides.clear();
+        let (vehicle, current) = (&self.vehicle, self.current);
+        let f = |_t: f64, x: &V::State| vehicle.xdot(x, &u, &current);
+        self.x = self.stepper.advance(f, t, &self.x, h)?;
+        if self.currents.varies() {
+            self.currents.advance(h);
+            self.current = self.currents.at(t + h);
+        }
+        Ok(())
+    }
+    fn vehicle(&self) -> Option<VehicleSample> {
+        let s = self.x.as_slice();
+        let u = self.base;
+        let mut fins = [0.0; 4];
+        for (k, f) in fins.iter_mut().enumerate().take(V::FIN_NAMES.len()) {
+            *f = self.vehicle.fin(&self.x, &u, k);
+        }
+        Some(VehicleSample {
+            eta: [s[6], s[7], s[8], s[9], s[10], s[11]],
+            nu: [s[0], s[1], s[2], s[3], s[4], s[5]],
+            fins,
+            n_rpm: self.vehicle.propeller(&self.x, &u),
+            current: [
+                self.current.speed * self.current.direction.cos(),
+                self.current.speed * self.current.direction.sin(),
+                self.current.vertical,
+            ],
+        })
+    }
+    fn check(&self) -> Result<(), (String, String)> {
+        let eta = V::eta(&self.x);
+        let nu = V::nu(&self.x);
+        if !self.x.is_finite() {
+            return Err(("the state is not finite".into(), self.state_text()));
+        }
+        let limit = 80f64.to_radians();
+        if eta.theta().abs() > limit || eta.phi().abs() > limit {
+            return Err((
+                "roll or pitch beyond 80 deg (the Euler form is singular at 90)".into(),
+                self.state_text(),
+            ));
+        }
+        let speed = nu.linear().norm();
+        if speed > 20.0 {
+            return Err((
+                format!("speed {speed:.2} m/s beyond 20 m/s"),
+                self.state_text(),
+            ));
+        }
+        Ok(())
+    }
+    fn state(&self) -> &[f64] {
+        self.x.as_slice()
+    }
+    fn state_names(&self) -> &'static [&'static str] {
+        V::STATE_NAMES
+    }
+    fn command_names(&self) -> &'static [&'static str] {
+        V::COMMAND_NAMES
+    }
+    fn override_command(&mut self, index: usize, value: f64) {
+        self.overrides.push((index, value));
+    }
+}

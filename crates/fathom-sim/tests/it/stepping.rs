@@ -1,0 +1,108 @@
+//! A run stepped from outside: left alone it is exactly the run `fathom run` makes (every
+//! logged sample and the metrics, bit for bit); a plane command set between steps changes
+//! the trajectory, and a vehicle command channel (the propeller) can be driven too.
+
+use fathom_model::Plane;
+use fathom_sim::{MemoryRecorder, Recorder, Run, Scenario};
+
+use crate::{run, scene_file};
+
+fn bits(mem: &MemoryRecorder) -> Vec<u64> {
+    let mut v = Vec::new();
+    for (_, s) in &mem.samples {
+        v.push(s.t.to_bits());
+        for p in [s.steering, s.diving].into_iter().flatten() {
+            v.extend(
+                p.x.iter()
+                    .chain(&p.x_d)
+                    .chain(&[p.u, p.e])
+                    .map(|f| f.to_bits()),
+            );
+        }
+        if let Some(vs) = s.vehicle {
+            v.extend(vs.eta.iter().chain(&vs.nu).map(|f| f.to_bits()));
+        }
+    }
+    v
+}
+
+fn demo(duration: f64) -> Scenario {
+    let mut scene = scene_file("scenes/demo.toml");
+    scene.simulation.duration = duration;
+    Scenario::build(&scene).expect("scenario")
+}
+
+#[test]
+fn stepping_without_overrides_is_the_run_bit_for_bit() {
+    let sc = demo(30.0);
+    let (outcome, reference) = run(&sc.scene);
+    let mut mem = MemoryRecorder::default();
+    let mut stepped = Run::new(&sc, 0).expect("run");
+    let mut steps = 0;
+    while !stepped.is_done() {
+        let mut recs: Vec<&mut dyn Recorder> = vec![&mut mem];
+        stepped.step(&mut recs).expect("step");
+        steps += 1;
+    }
+    assert_eq!(
+        steps,
+        stepped.total_steps() + 1,
+        "one call per step plus the final sample"
+    );
+    assert_eq!(
+        bits(&mem),
+        bits(&reference),
+        "samples differ from fathom_sim::run"
+    );
+    let got = serde_json::to_string(&stepped.finish().metrics).expect("json");
+    let want = serde_json::to_string(&outcome.metrics[0]).expect("json");
+    assert_eq!(got, want);
+}
+
+#[test]
+fn overriding_a_plane_command_changes_the_trajectory() {
+    let sc = demo(20.0);
+    let mut free = Run::new(&sc, 0).expect("run");
+    let mut driven = Run::new(&sc, 0).expect("run");
+    while !free.is_done() {
+        free.step(&mut []).expect("step");
+        // Rudder held at +0.2 rad: the NPS AUV II turns to port (psi decreases).
+        assert!(driven.set_plane_command(Plane::Steering, 0.2));
+        driven.step(&mut []).expect("step");
+    }
+    let psi = |r: &Run| r.plane_state(Plane::Steering).expect("steering")[2];
+    let applied = driven.plane(Plane::Steering).expect("steering").u;
+    assert!((applied - 0.2).abs() < 1e-15, "applied rudder {applied}");
+    assert!(
+        psi(&driven) < psi(&free) - 0.5,
+        "driven psi {} vs free {}",
+        psi(&driven),
+        psi(&free)
+    );
+    // The command is held only for the step it was set for: the same state and time.
+    assert_eq!(free.step_index(), driven.step_index());
+}
+
+#[test]
+fn a_vehicle_command_channel_can_be_driven_between_steps() {
+    let sc = demo(20.0);
+    let mut run = Run::new(&sc, 0).expect("run");
+    assert_eq!(run.state_names()[16], "n_p_rpm");
+    assert!(!run.set_command("no_such_channel", 0.0));
+    let n0 = run.state()[16];
+    while !run.is_done() {
+        assert!(run.set_command("n_com_rpm", 0.5 * n0));
+        run.step(&mut []).expect("step");
+    }
+    let n = run.state()[16];
+    assert!(
+        (n - 0.5 * n0).abs() < 1.0,
+        "propeller {n} rpm, commanded {}",
+        0.5 * n0
+    );
+    assert!(
+        run.state()[0] < 1.0,
+        "the vehicle slows down: u = {}",
+        run.state()[0]
+    );
+}
