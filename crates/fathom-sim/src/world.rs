@@ -19,7 +19,9 @@
 //! obstacles' boxes) and runs parry's narrow phase only on what could touch; the sensors
 //! cast rays through rapier's query pipeline at their own rates.
 
-use fathom_scene::{CollisionAction, ObstacleShape, SensorKind, SensorSpec, WorldSpec};
+use fathom_scene::{
+    CollisionAction, ObstacleShape, ObstacleSpec, SeabedSpec, SensorKind, SensorSpec, WorldSpec,
+};
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::glamx::{DQuat, EulerRot};
 use parry3d_f64::math::{Pose, Vector};
@@ -284,134 +286,180 @@ fn sensor_directions(s: &SensorSpec) -> Vec<Vector> {
         .collect()
 }
 
+/// The static part of a world while it is built: the fixed colliders, the objects they
+/// stand for, and their drawn geometry.
+struct Builder {
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    ground: RigidBodyHandle,
+    objects: Vec<Object>,
+    geometry: WorldGeometry,
+}
+
+impl Builder {
+    fn new() -> Self {
+        let mut bodies = RigidBodySet::new();
+        let ground = bodies.insert(RigidBodyBuilder::fixed());
+        Self {
+            bodies,
+            colliders: ColliderSet::new(),
+            ground,
+            objects: Vec::new(),
+            geometry: WorldGeometry::default(),
+        }
+    }
+
+    fn add(&mut self, name: &str, shape: SharedShape, pose: Pose, bound: Bound) {
+        let collider = self.colliders.insert_with_parent(
+            ColliderBuilder::new(shape).position(pose),
+            self.ground,
+            &mut self.bodies,
+        );
+        self.objects.push(Object {
+            name: name.to_owned(),
+            bound,
+            collider,
+            touching: false,
+        });
+    }
+
+    /// A flat seabed (a half-space, drawn as a 2 km square) or a depth grid (a heightfield).
+    fn seabed(&mut self, b: &SeabedSpec) -> Result<(), SimError> {
+        if let Some(depth) = b.depth {
+            // Outward normal up (-z), through the point at the seabed depth.
+            let pose = Pose::from_translation(Vector::new(0.0, 0.0, depth));
+            let shape = SharedShape::new(HalfSpace::new(Vector::new(0.0, 0.0, -1.0)));
+            self.add("seabed", shape, pose, Bound::Flat(depth));
+            let h = 1000.0;
+            let square = vec![
+                [-h, -h, depth],
+                [h, -h, depth],
+                [h, h, depth],
+                [-h, h, depth],
+            ];
+            self.geometry
+                .meshes
+                .push(("seabed".into(), (square, vec![[0, 1, 2], [0, 2, 3]])));
+            return Ok(());
+        }
+        let dx =
+            b.dx.ok_or_else(|| world_err("world.seabed.dx".into(), "missing"))?;
+        let dy =
+            b.dy.ok_or_else(|| world_err("world.seabed.dy".into(), "missing"))?;
+        let grid = Grid {
+            x0: b.x0,
+            y0: b.y0,
+            dx,
+            dy,
+            depths: b.depths.clone(),
+        }
+        .subdivided(b.subdivide);
+        let (field, pose) = seabed_grid(&grid);
+        let (v, t) = field.to_trimesh();
+        self.geometry
+            .meshes
+            .push(("seabed".into(), mesh_of(&v, &t, &pose)));
+        self.add("seabed", SharedShape::new(field), pose, Bound::Grid(grid));
+        Ok(())
+    }
+
+    /// Obstacle `i` at its pose.
+    fn obstacle(&mut self, i: usize, o: &ObstacleSpec) -> Result<(), SimError> {
+        let [roll, pitch, yaw] = o.attitude_deg.map(f64::to_radians);
+        let [x, y, z] = o.position;
+        let pose = ned_pose(&[x, y, z, roll, pitch, yaw]);
+        let (shape, local, mesh) = obstacle_shape(i, o, &pose)?;
+        let at = pose * local;
+        let bound = Bound::Box(shape.compute_aabb(&at));
+        self.geometry.meshes.push((o.name.clone(), mesh));
+        self.add(&o.name, shape, at, bound);
+        Ok(())
+    }
+}
+
+/// An obstacle's parry shape, its pose in the obstacle frame, and its drawn mesh.
+fn obstacle_shape(
+    i: usize,
+    o: &ObstacleSpec,
+    pose: &Pose,
+) -> Result<(SharedShape, Pose, Mesh), SimError> {
+    let missing = |k: &str| world_err(format!("world.obstacle[{i}].{k}"), "missing");
+    Ok(match o.shape {
+        ObstacleShape::Box => {
+            let h = o.half_extents.ok_or_else(|| missing("half_extents"))?;
+            let s = Cuboid::new(Vector::new(h[0], h[1], h[2]));
+            let (v, t) = s.to_trimesh();
+            (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, pose))
+        }
+        ObstacleShape::Sphere => {
+            let s = Ball::new(o.radius.ok_or_else(|| missing("radius"))?);
+            let (v, t) = s.to_trimesh(16, 32);
+            (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, pose))
+        }
+        ObstacleShape::Cylinder => {
+            let s = Cylinder::new(
+                o.half_height.ok_or_else(|| missing("half_height"))?,
+                o.radius.ok_or_else(|| missing("radius"))?,
+            );
+            // parry's cylinder axis is its local y; the scene's is z.
+            let local = Pose::from_rotation(DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2));
+            let (v, t) = s.to_trimesh(32);
+            (
+                SharedShape::new(s),
+                local,
+                mesh_of(&v, &t, &(*pose * local)),
+            )
+        }
+        ObstacleShape::Capsule => {
+            let s = Capsule::new_z(
+                o.half_height.ok_or_else(|| missing("half_height"))?,
+                o.radius.ok_or_else(|| missing("radius"))?,
+            );
+            let (v, t) = s.to_trimesh(16, 16);
+            (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, pose))
+        }
+    })
+}
+
+/// A sensor's rays and what is drawn of it.
+fn sensor(s: &SensorSpec) -> (Sensor, SensorGeometry) {
+    let directions = sensor_directions(s);
+    let geometry = SensorGeometry {
+        name: s.name.clone(),
+        origin: s.position,
+        directions: directions.iter().map(|d| [d.x, d.y, d.z]).collect(),
+        max_range: s.max_range,
+    };
+    let sensor = Sensor {
+        altimeter: s.kind == SensorKind::Altimeter,
+        origin: Vector::new(s.position[0], s.position[1], s.position[2]),
+        directions,
+        max_range: s.max_range,
+        period: 1.0 / s.rate.unwrap_or(10.0),
+        next: 0.0,
+        noise_std: s.noise_std,
+        rng: ChaCha8Rng::seed_from_u64(s.seed),
+    };
+    (sensor, geometry)
+}
+
 impl World {
     /// Build the world of `spec` around a vehicle of `hull`.
     pub fn new(spec: &WorldSpec, hull: ConvexPolyhedron) -> Result<Self, SimError> {
-        let mut bodies = RigidBodySet::new();
-        let mut colliders = ColliderSet::new();
-        let mut objects = Vec::new();
-        let mut geometry = WorldGeometry::default();
-        let ground = bodies.insert(RigidBodyBuilder::fixed());
-        let mut add = |name: &str,
-                       shape: SharedShape,
-                       pose: Pose,
-                       bound: Bound,
-                       colliders: &mut ColliderSet,
-                       bodies: &mut RigidBodySet| {
-            let collider = colliders.insert_with_parent(
-                ColliderBuilder::new(shape).position(pose),
-                ground,
-                bodies,
-            );
-            objects.push(Object {
-                name: name.to_owned(),
-                bound,
-                collider,
-                touching: false,
-            });
-        };
-        if let Some(b) = &spec.seabed {
-            if let Some(depth) = b.depth {
-                // Outward normal up (-z), through the point at the seabed depth.
-                let pose = Pose::from_translation(Vector::new(0.0, 0.0, depth));
-                add(
-                    "seabed",
-                    SharedShape::new(HalfSpace::new(Vector::new(0.0, 0.0, -1.0))),
-                    pose,
-                    Bound::Flat(depth),
-                    &mut colliders,
-                    &mut bodies,
-                );
-                // Drawn as a 2 km square around the origin.
-                let h = 1000.0;
-                geometry.meshes.push((
-                    "seabed".into(),
-                    (
-                        vec![
-                            [-h, -h, depth],
-                            [h, -h, depth],
-                            [h, h, depth],
-                            [-h, h, depth],
-                        ],
-                        vec![[0, 1, 2], [0, 2, 3]],
-                    ),
-                ));
-            } else {
-                let dx =
-                    b.dx.ok_or_else(|| world_err("world.seabed.dx".into(), "missing"))?;
-                let dy =
-                    b.dy.ok_or_else(|| world_err("world.seabed.dy".into(), "missing"))?;
-                let grid = Grid {
-                    x0: b.x0,
-                    y0: b.y0,
-                    dx,
-                    dy,
-                    depths: b.depths.clone(),
-                }
-                .subdivided(b.subdivide);
-                let (field, pose) = seabed_grid(&grid);
-                let (v, t) = field.to_trimesh();
-                geometry
-                    .meshes
-                    .push(("seabed".into(), mesh_of(&v, &t, &pose)));
-                add(
-                    "seabed",
-                    SharedShape::new(field),
-                    pose,
-                    Bound::Grid(grid),
-                    &mut colliders,
-                    &mut bodies,
-                );
-            }
+        let mut b = Builder::new();
+        if let Some(seabed) = &spec.seabed {
+            b.seabed(seabed)?;
         }
         for (i, o) in spec.obstacles.iter().enumerate() {
-            let [roll, pitch, yaw] = o.attitude_deg.map(f64::to_radians);
-            let pose = ned_pose(&[
-                o.position[0],
-                o.position[1],
-                o.position[2],
-                roll,
-                pitch,
-                yaw,
-            ]);
-            let missing = |k: &str| world_err(format!("world.obstacle[{i}].{k}"), "missing");
-            let (shape, local, mesh): (SharedShape, Pose, Mesh) = match o.shape {
-                ObstacleShape::Box => {
-                    let h = o.half_extents.ok_or_else(|| missing("half_extents"))?;
-                    let s = Cuboid::new(Vector::new(h[0], h[1], h[2]));
-                    let (v, t) = s.to_trimesh();
-                    (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, &pose))
-                }
-                ObstacleShape::Sphere => {
-                    let s = Ball::new(o.radius.ok_or_else(|| missing("radius"))?);
-                    let (v, t) = s.to_trimesh(16, 32);
-                    (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, &pose))
-                }
-                ObstacleShape::Cylinder => {
-                    let s = Cylinder::new(
-                        o.half_height.ok_or_else(|| missing("half_height"))?,
-                        o.radius.ok_or_else(|| missing("radius"))?,
-                    );
-                    // parry's cylinder axis is its local y; the scene's is z.
-                    let local =
-                        Pose::from_rotation(DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2));
-                    let (v, t) = s.to_trimesh(32);
-                    (SharedShape::new(s), local, mesh_of(&v, &t, &(pose * local)))
-                }
-                ObstacleShape::Capsule => {
-                    let s = Capsule::new_z(
-                        o.half_height.ok_or_else(|| missing("half_height"))?,
-                        o.radius.ok_or_else(|| missing("radius"))?,
-                    );
-                    let (v, t) = s.to_trimesh(16, 16);
-                    (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, &pose))
-                }
-            };
-            let at = pose * local;
-            let bound = Bound::Box(shape.compute_aabb(&at));
-            geometry.meshes.push((o.name.clone(), mesh));
-            add(&o.name, shape, at, bound, &mut colliders, &mut bodies);
+            b.obstacle(i, o)?;
         }
+        let Builder {
+            mut bodies,
+            mut colliders,
+            objects,
+            mut geometry,
+            ..
+        } = b;
         let hull_radius = hull.points().iter().map(|p| p.length()).fold(0.0, f64::max);
         let vehicle = bodies.insert(RigidBodyBuilder::kinematic_position_based());
         colliders.insert_with_parent(
@@ -419,26 +467,9 @@ impl World {
             vehicle,
             &mut bodies,
         );
-        let mut sensors = Vec::new();
-        for s in &spec.sensors {
-            let directions = sensor_directions(s);
-            geometry.sensors.push(SensorGeometry {
-                name: s.name.clone(),
-                origin: s.position,
-                directions: directions.iter().map(|d| [d.x, d.y, d.z]).collect(),
-                max_range: s.max_range,
-            });
-            sensors.push(Sensor {
-                altimeter: s.kind == SensorKind::Altimeter,
-                origin: Vector::new(s.position[0], s.position[1], s.position[2]),
-                directions,
-                max_range: s.max_range,
-                period: 1.0 / s.rate.unwrap_or(10.0),
-                next: 0.0,
-                noise_std: s.noise_std,
-                rng: ChaCha8Rng::seed_from_u64(s.seed),
-            });
-        }
+        let (sensors, drawn): (Vec<Sensor>, Vec<SensorGeometry>) =
+            spec.sensors.iter().map(sensor).unzip();
+        geometry.sensors = drawn;
         let n_rays = sensors.iter().map(|s| s.directions.len()).sum();
         // One collision-detection pass builds rapier's broad-phase BVH over the static
         // colliders; they never move, so it is not run again.
