@@ -144,29 +144,22 @@ struct Recorders {
 }
 
 impl Recorders {
-    /// Open the recording and the CSV (the command line's paths, else the scene's).
-    fn open(args: &RunArgs, scene: &Scene, outputs: &mut OutputSet) -> Result<Self, Failure> {
-        let rerun = match args.output.as_ref().or(scene.output.recording.as_ref()) {
-            Some(p) => {
-                let tmp = outputs.add(p).map_err(Failure::input)?;
-                Some(RerunRecorder::to_file(&tmp).map_err(Failure::run)?)
-            }
+    /// Open the recording and the CSV at their reserved temporary paths.
+    fn open(rrd: Option<&Path>, csv: Option<&Path>, plots: bool) -> Result<Self, Failure> {
+        let rerun = match rrd {
+            Some(tmp) => Some(RerunRecorder::to_file(tmp).map_err(Failure::run)?),
             None => None,
         };
-        let csv = match args.csv.as_ref().or(scene.output.csv.as_ref()) {
-            Some(p) => {
-                let tmp = outputs.add(p).map_err(Failure::input)?;
-                let file = std::fs::File::create(&tmp).map_err(|e| {
+        let csv = match csv {
+            Some(tmp) => {
+                let file = std::fs::File::create(tmp).map_err(|e| {
                     Failure::run(anyhow::anyhow!("cannot create {}: {e}", tmp.display()))
                 })?;
                 Some(CsvRecorder::new(std::io::BufWriter::new(file)))
             }
             None => None,
         };
-        let memory = args
-            .plots
-            .as_ref()
-            .map(|_| fathom_sim::MemoryRecorder::default());
+        let memory = plots.then(fathom_sim::MemoryRecorder::default);
         Ok(Self { rerun, csv, memory })
     }
 
@@ -211,12 +204,20 @@ fn stop_on_ctrl_c() -> Arc<AtomicBool> {
 pub fn run(args: &RunArgs) -> Result<(), Failure> {
     let (source, scene) = scene_for_run(args)?;
     let scenario = build(&source, &scene)?;
+    // Every output is reserved (checked) before anything is written.
     let mut outputs = OutputSet::new();
-    let mut recorders = Recorders::open(args, &scene, &mut outputs)?;
-    let metrics_tmp = match args.metrics.as_ref().or(scene.output.metrics.as_ref()) {
-        Some(p) => Some(outputs.add(p).map_err(Failure::input)?),
-        None => None,
+    let mut reserve = |arg: &Option<PathBuf>, scene: &Option<PathBuf>| {
+        arg.as_ref()
+            .or(scene.as_ref())
+            .map(|p| outputs.add(p))
+            .transpose()
+            .map_err(Failure::input)
     };
+    let rrd_tmp = reserve(&args.output, &scene.output.recording)?;
+    let csv_tmp = reserve(&args.csv, &scene.output.csv)?;
+    let metrics_tmp = reserve(&args.metrics, &scene.output.metrics)?;
+    let mut recorders =
+        Recorders::open(rrd_tmp.as_deref(), csv_tmp.as_deref(), args.plots.is_some())?;
     let stop = stop_on_ctrl_c();
     let bar = progress_bar(args, &scene);
     let started = Instant::now();

@@ -126,3 +126,51 @@ fn a_diverging_run_exits_1_and_keeps_a_partial_recording() {
         "what was simulated is kept"
     );
 }
+
+#[test]
+fn outputs_are_one_set_checked_before_the_run_and_never_left_half_written() {
+    let dir = scratch("outputs");
+    let same = dir.join("same.out");
+    // The same path for two outputs: refused before anything is written (exit 2).
+    let out = run(fathom()
+        .args([
+            "run",
+            "scenes/demo.toml",
+            "--duration",
+            "2",
+            "--quiet",
+            "-o",
+        ])
+        .arg(&same)
+        .arg("--csv")
+        .arg(&same)
+        .current_dir(repo()));
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("given for two outputs"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(!same.exists());
+    // A folder as an output path: refused, and no temporary is left in it.
+    let out = run(fathom()
+        .args([
+            "run",
+            "scenes/demo.toml",
+            "--duration",
+            "2",
+            "--quiet",
+            "-o",
+        ])
+        .arg(dir.join("r.rrd"))
+        .arg("--csv")
+        .arg(&dir)
+        .current_dir(repo()));
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("is a folder"), "{}", stderr(&out));
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .expect("scratch")
+        .filter_map(|e| e.ok().map(|e| e.file_name()))
+        .collect();
+    assert!(left.is_empty(), "files left behind: {left:?}");
+}

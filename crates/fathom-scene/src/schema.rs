@@ -388,6 +388,31 @@ pub struct ControllerSet {
     pub steering: Option<ControllerSpec>,
     /// Diving controller.
     pub diving: Option<ControllerSpec>,
+    /// Open-loop schedules of the vehicle's other command channels, by channel name (as in
+    /// `fathom eval`'s command columns, such as `n_com_rpm` or `n_rpm`), in the channel's
+    /// unit (rpm, rad); a channel a plane controller drives cannot be scheduled.
+    #[serde(default)]
+    pub schedule: BTreeMap<String, Schedule>,
+}
+
+/// A command held piecewise constant: `values[i]` from `times[i]` on (and `values[0]`
+/// before `times[0]`), sampled at each step's start time (zero-order hold, as MSS-style RK4
+/// loops do).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Schedule {
+    /// Switching times (s), increasing.
+    pub times: Vec<f64>,
+    /// The command from each time on, in the channel's unit.
+    pub values: Vec<f64>,
+}
+
+impl Schedule {
+    /// The command at time `t`.
+    pub fn at(&self, t: f64) -> f64 {
+        let i = self.times.partition_point(|&ti| ti <= t).max(1) - 1;
+        self.values.get(i).copied().unwrap_or(f64::NAN)
+    }
 }
 
 /// One plane's controller.

@@ -78,6 +78,29 @@ pub(crate) fn validate(s: &Scene) -> Check {
                 format!("the name `{}` is used twice", c.name),
             ));
         }
+        for (name, sched) in &c.schedule {
+            let key = format!("{base}.schedule.{name}");
+            if s.plant.kind == PlantKind::Linear {
+                return Err((
+                    key,
+                    "a linear plant has no command channels to schedule".into(),
+                ));
+            }
+            if sched.values.is_empty() || sched.times.len() != sched.values.len() {
+                return Err((
+                    format!("{key}.times"),
+                    format!(
+                        "{} times for {} values (one time per value, at least one)",
+                        sched.times.len(),
+                        sched.values.len()
+                    ),
+                ));
+            }
+            times(&format!("{key}.times"), &sched.times)?;
+            if sched.values.iter().any(|v| !v.is_finite()) {
+                return Err((format!("{key}.values"), "values must be finite".into()));
+            }
+        }
         for (plane, spec) in [(Plane::Steering, &c.steering), (Plane::Diving, &c.diving)] {
             let pname = plane.name();
             let path = format!("{base}.{pname}");

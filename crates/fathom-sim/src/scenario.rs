@@ -41,6 +41,46 @@ pub struct Scenario {
     pub perturbation: BTreeMap<String, f64>,
     /// The hull outline (of the nominal vehicle's dimensions).
     pub hull: HullProfile,
+    /// Per controller set, its open-loop schedules as (command channel index, schedule).
+    pub schedules: Vec<Vec<(usize, fathom_scene::Schedule)>>,
+}
+
+/// Each set's schedules on the vehicle's command channels, refusing a channel it does not
+/// have or one a plane controller of the set drives.
+fn schedules<V: BuiltIn>(
+    scene: &Scene,
+) -> Result<Vec<Vec<(usize, fathom_scene::Schedule)>>, SimError> {
+    let mut all = Vec::new();
+    for (ci, set) in scene.controllers.iter().enumerate() {
+        let mut resolved = Vec::new();
+        for (name, sched) in &set.schedule {
+            let key = format!("controller[{ci}].schedule.{name}");
+            let Some(i) = V::COMMAND_NAMES.iter().position(|n| n == name) else {
+                return Err(scene_err(
+                    &key,
+                    format!(
+                        "{} has no command channel `{name}` (it has: {})",
+                        V::NAME,
+                        V::COMMAND_NAMES.join(", ")
+                    ),
+                ));
+            };
+            for (plane, spec, fin) in [
+                (Plane::Steering, &set.steering, V::RUDDER),
+                (Plane::Diving, &set.diving, V::STERN_PLANE),
+            ] {
+                if spec.is_some() && i == fin {
+                    return Err(scene_err(
+                        &key,
+                        format!("`{name}` is driven by this set's {plane} controller"),
+                    ));
+                }
+            }
+            resolved.push((i, sched.clone()));
+        }
+        all.push(resolved);
+    }
+    Ok(all)
 }
 
 fn scene_err(key: &str, message: impl Into<String>) -> SimError {
@@ -359,6 +399,7 @@ impl Scenario {
             has_nominal,
             truth,
             perturbation,
+            schedules: schedules::<V>(scene)?,
         })
     }
 }

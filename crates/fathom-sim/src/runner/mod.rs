@@ -114,6 +114,8 @@ pub struct Run {
     cross_track: CrossTrackAccumulator,
     failure: Option<SimError>,
     done: bool,
+    /// The scene's open-loop schedules: (command channel, schedule).
+    schedules: Vec<(usize, fathom_scene::Schedule)>,
 }
 
 impl Run {
@@ -151,6 +153,7 @@ impl Run {
             cross_track: CrossTrackAccumulator::default(),
             failure: None,
             done: false,
+            schedules: sc.schedules[set].clone(),
         })
     }
 
@@ -249,6 +252,9 @@ impl Run {
             return Ok(());
         }
         let t = self.t();
+        for (i, s) in &self.schedules {
+            self.plant.schedule_command(*i, s.at(t));
+        }
         if self.k.is_multiple_of(self.clock.every_control) {
             self.control(t);
         } else {

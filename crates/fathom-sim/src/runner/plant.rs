@@ -47,6 +47,9 @@ pub(crate) trait PlantSim: Send {
     fn command_names(&self) -> &'static [&'static str];
     /// Hold `value` on the command channel `index` over the next step only.
     fn override_command(&mut self, index: usize, value: f64);
+    /// Set the command channel `index` from the scene's schedule, from this step on (an
+    /// override of the step still wins).
+    fn schedule_command(&mut self, index: usize, value: f64);
 }
 
 /// One of the model's integrators, as the scene chose.
@@ -149,6 +152,9 @@ impl PlantSim for LinearSim {
     }
     fn override_command(&mut self, _index: usize, value: f64) {
         self.fin_override = Some(value);
+    }
+    fn schedule_command(&mut self, _index: usize, _value: f64) {
+        // A linear plant has no scheduled channels (the scene refuses them).
     }
 }
 
@@ -271,5 +277,8 @@ impl<V: Trimmable + 'static> PlantSim for NonlinearSim<V> {
     }
     fn override_command(&mut self, index: usize, value: f64) {
         self.overrides.push((index, value));
+    }
+    fn schedule_command(&mut self, index: usize, value: f64) {
+        self.base.as_mut_slice()[index] = value;
     }
 }

@@ -152,3 +152,28 @@ fn a_speed_the_vehicle_cannot_trim_at_names_the_key() {
         other => panic!("{other}"),
     }
 }
+
+#[test]
+fn a_scene_picks_its_physics_and_the_linear_model_defaults_to_what_the_vehicle_has() {
+    use fathom_scene::Physics;
+    let mut scene = crate::scene_file("scenes/missions/remus100_heading_depth.toml");
+    // No plant.model: REMUS 100 has no paper models, so the Jacobian's are used.
+    scene.plant.model = None;
+    scene.simulation.duration = 20.0;
+    let (mss, _) = run(&scene);
+    scene.vehicle.physics = Physics::Corrected;
+    let (corrected, _) = run(&scene);
+    let z = |o: &fathom_sim::RunOutcome| o.metrics[0].diving.as_ref().expect("diving").iae;
+    assert!(
+        (z(&mss) - z(&corrected)).abs() > 1e-9,
+        "corrected physics changes the run: {} vs {}",
+        z(&mss),
+        z(&corrected)
+    );
+    scene.vehicle.physics = Physics::Only(vec!["no_such_fix".into()]);
+    let err = fathom_sim::Scenario::build(&scene).expect_err("unknown correction");
+    assert!(
+        err.to_string().contains("no correction `no_such_fix`"),
+        "{err}"
+    );
+}

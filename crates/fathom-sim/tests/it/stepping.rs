@@ -106,3 +106,64 @@ fn a_vehicle_command_channel_can_be_driven_between_steps() {
         run.state()[0]
     );
 }
+
+#[test]
+fn a_scene_schedules_the_propeller_and_refuses_a_channel_a_controller_drives() {
+    use fathom_scene::Schedule;
+    let mut scene = scene_file("scenes/missions/npsauv_openloop.toml");
+    let (free, free_mem) = run(&scene);
+    // Propeller command from 1000 rpm down to 500 rpm at t = 30 s (zero-order hold).
+    scene.controllers[0].schedule.insert(
+        "n_com_rpm".into(),
+        Schedule {
+            times: vec![0.0, 30.0],
+            values: vec![1000.0, 500.0],
+        },
+    );
+    let (slowed, slowed_mem) = run(&scene);
+    assert!(free.failures.is_empty() && slowed.failures.is_empty());
+    let u_at = |mem: &MemoryRecorder, t: f64| {
+        let (_, s) = mem
+            .samples
+            .iter()
+            .find(|(_, s)| (s.t - t).abs() < 1e-9)
+            .expect("a sample at t");
+        s.vehicle.expect("pose").nu[0]
+    };
+    assert_eq!(
+        u_at(&free_mem, 30.0).to_bits(),
+        u_at(&slowed_mem, 30.0).to_bits()
+    );
+    let (u_free, u_slow) = (u_at(&free_mem, 60.0), u_at(&slowed_mem, 60.0));
+    assert!(
+        u_slow < u_free - 0.2,
+        "u = {u_slow} m/s with the propeller at 500 rpm, {u_free} without"
+    );
+
+    scene.controllers[0].schedule.insert(
+        "delta_r_com".into(),
+        Schedule {
+            times: vec![0.0],
+            values: vec![0.1],
+        },
+    );
+    let err = Scenario::build(&scene).expect_err("the rudder is the steering controller's");
+    assert!(
+        err.to_string()
+            .contains("controller[0].schedule.delta_r_com"),
+        "{err}"
+    );
+    scene.controllers[0].schedule.remove("delta_r_com");
+    scene.controllers[0].schedule.insert(
+        "n_rpm".into(),
+        Schedule {
+            times: vec![0.0],
+            values: vec![1.0],
+        },
+    );
+    let err = Scenario::build(&scene).expect_err("no such channel");
+    assert!(
+        err.to_string().contains("no command channel `n_rpm`"),
+        "{err}"
+    );
+}
