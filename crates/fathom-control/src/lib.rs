@@ -7,6 +7,24 @@
 //! Controllers run at a fixed control period `T` with zero-order hold: each [`Controller`]
 //! is asked once per period for a command, then told the command that was actually applied
 //! after the fin limits ([`FinLimits`]).
+//!
+//! ```
+//! use fathom_control::{Plant, SlidingSurface};
+//! use nalgebra::{Matrix3, Vector3};
+//! // A double integrator with an output: x = [v, y_dot, y].
+//! let plant = Plant {
+//!     a: Matrix3::new(-1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0),
+//!     b: Vector3::new(1.0, 0.0, 0.0),
+//!     c: Vector3::new(0.0, 0.0, 1.0),
+//! };
+//! // An LQR-designed sliding surface: under the equivalent control
+//! // u_eq = -(S b)^-1 S A x (seed eq. 30) the motion on sigma = 0 is stable.
+//! let s = SlidingSurface::lqr(&plant, [1.0, 1.0, 1.0])?;
+//! let a_eq = plant.a - plant.b * (s.s * plant.a) / s.sb(&plant);
+//! let eig = a_eq.complex_eigenvalues();
+//! assert!(eig.iter().all(|e| e.re <= 1e-9), "{eig:?}");
+//! # Ok::<(), fathom_control::ControlError>(())
+//! ```
 
 mod error;
 pub mod pid;

@@ -5,6 +5,14 @@
 //! line. This crate does no physics; checks that need the model (a speed the vehicle cannot
 //! trim at) are made by the simulator and reported through [`SceneSource::error_at`], so
 //! they point at the key too. The schema is documented key by key in `docs/SCENES.md`.
+//!
+//! ```
+//! use fathom_scene::SceneSource;
+//! let text = "name = \"typo\"\n[vehicle]\nmodel = \"remus100\"\n[plant]\nkind = \"nonlinear\"\nspeed = 1.5\n[simulation]\nduraton = 10.0\n[[controller]]\nname = \"a\"\n";
+//! let err = SceneSource::new("typo.toml", text).parse().expect_err("a typo");
+//! assert_eq!(err.location.as_ref().map(|l| l.line), Some(8));
+//! assert!(err.to_string().contains("did you mean `duration`?"), "{err}");
+//! ```
 
 mod error;
 mod locate;

@@ -4,7 +4,38 @@
 //! Per step: sensors (the plane states) -> controllers (once per control period, zero-order
 //! hold) -> fin limits -> plant (the nonlinear vehicle or a linear plane model, integrated
 //! over the step) -> recorders (at the logging rate). A run is single-threaded and
-//! deterministic: the same scene gives bit-identical samples.
+//! deterministic: the same scene gives bit-identical samples. [`Run`] steps one
+//! controller set from outside; [`run`] steps every set of a scenario.
+//!
+//! ```
+//! use fathom_sim::{Run, Scenario};
+//! let text = r#"
+//! name = "doc"
+//! [vehicle]
+//! model = "remus100"
+//! [plant]
+//! kind = "nonlinear"
+//! speed = 1.5
+//! [simulation]
+//! duration = 10.0
+//! [reference.diving]
+//! kind = "constant"
+//! value = 5.0
+//! [[controller]]
+//! name = "pid"
+//! diving = { kind = "pid", tune = { crossover = 0.3 } }
+//! "#;
+//! let scene = fathom_scene::SceneSource::new("doc.toml", text).parse()?;
+//! let sc = Scenario::build(&scene)?;
+//! let mut run = Run::new(&sc, 0)?;
+//! while !run.is_done() {
+//!     run.step(&mut [])?;
+//! }
+//! let depth = run.plane(fathom_model::Plane::Diving).expect("diving").x[2];
+//! // After 10 s the PID is taking the vehicle down from the surface towards 5 m.
+//! assert!(depth > 0.1 && depth < 5.0, "z = {depth} m");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod environment;
 mod error;
