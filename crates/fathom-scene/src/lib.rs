@@ -99,10 +99,18 @@ impl SceneSource {
             Some(s) => format!("{message}; did you mean `{s}`?"),
             None => message,
         };
-        let key = e
-            .span()
+        let mut span = e.span();
+        let mut key = span
+            .clone()
             .and_then(|s| self.text.get(s).map(|k| k.trim().to_owned()));
-        SceneError::new(&self.path, &self.text, e.span(), key, message)
+        // A key the chosen kind does not have: point at the key, not at its table.
+        if let (Some(s), Some(name)) = (span.clone(), unknown_field(&message))
+            && let Some(at) = key_in_table(&self.text, s.start, name)
+        {
+            span = Some(at);
+            key = Some(name.to_owned());
+        }
+        SceneError::new(&self.path, &self.text, span, key, message)
     }
 }
 
@@ -131,6 +139,37 @@ fn parse_grid(text: &str) -> Result<Vec<Vec<f64>>, (usize, usize, String)> {
         rows.push(row);
     }
     Ok(rows)
+}
+
+/// The `x` of serde's "unknown field `x`, ...".
+fn unknown_field(message: &str) -> Option<&str> {
+    message.strip_prefix("unknown field `")?.split('`').next()
+}
+
+/// The span of `name = ...` in the table that starts at byte `from` (the table's header or
+/// inline table, up to the next `[` header).
+fn key_in_table(text: &str, from: usize, name: &str) -> Option<std::ops::Range<usize>> {
+    let mut offset = text.get(..from)?.rfind('\n').map_or(0, |i| i + 1);
+    for (n, line) in text.get(offset..)?.split_inclusive('\n').enumerate() {
+        if n > 0 && line.trim_start().starts_with('[') {
+            return None;
+        }
+        let code = line.split('#').next().unwrap_or("");
+        let mut search = 0;
+        while let Some(i) = code[search..].find(name) {
+            let start = search + i;
+            let before = code[..start].chars().next_back();
+            let after = code[start + name.len()..].trim_start();
+            if before.is_none_or(|c| c.is_whitespace() || c == '{' || c == ',')
+                && after.starts_with('=')
+            {
+                return Some(offset + start..offset + start + name.len());
+            }
+            search = start + name.len();
+        }
+        offset += line.len();
+    }
+    None
 }
 
 /// From serde's "unknown field `x`, expected one of `a`, `b`" pick the nearest valid key.

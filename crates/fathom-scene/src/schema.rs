@@ -179,88 +179,153 @@ pub struct ReferenceSpec {
     pub diving: Option<Reference>,
 }
 
-/// Reference shapes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ReferenceKind {
-    /// A constant `value`.
-    Constant,
+/// A reference signal by `kind`, with that kind's keys, passed through the plane's
+/// prefilter (`prefilter_omega`, rad/s, in every kind).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Reference {
+    /// A constant `value` (or `value_deg`).
+    Constant(ConstantReference),
     /// Piecewise constant: `values[i]` from `times[i]` on.
-    Steps,
+    Steps(TableReference),
     /// `offset + amplitude sin(2 pi t / period)`.
-    Sine,
+    Sine(SineReference),
     /// Piecewise linear through `(times[i], values[i])`, held before the first and after
     /// the last point.
-    Piecewise,
+    Piecewise(TableReference),
     /// Steering: the heading to follow the path through `waypoints` by lookahead-based
     /// line-of-sight guidance.
-    Waypoints,
+    Waypoints(WaypointsReference),
     /// Diving: hold the altitude `value` (m) above the seabed measured by the altimeter
     /// `sensor` (terrain following).
-    Altitude,
+    Altitude(AltitudeReference),
 }
 
-/// A reference signal, passed through the plane's prefilter.
+/// `kind = "constant"`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[allow(missing_docs, reason = "documented in docs/SCENES.md")]
-pub struct Reference {
-    pub kind: ReferenceKind,
+pub struct ConstantReference {
     pub value: Option<f64>,
     pub value_deg: Option<f64>,
-    #[serde(default)]
+    pub prefilter_omega: Option<f64>,
+}
+
+/// `kind = "steps"` or `"piecewise"`: values at times.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct TableReference {
     pub times: Vec<f64>,
     #[serde(default)]
     pub values: Vec<f64>,
     #[serde(default)]
     pub values_deg: Vec<f64>,
+    pub prefilter_omega: Option<f64>,
+}
+
+impl TableReference {
+    /// The values in SI units (rad or m).
+    fn si_values(&self) -> Vec<f64> {
+        if self.values.is_empty() {
+            self.values_deg.iter().map(|v| v.to_radians()).collect()
+        } else {
+            self.values.clone()
+        }
+    }
+    /// The value that holds at `t` (piecewise constant).
+    fn step_at(&self, t: f64) -> f64 {
+        let i = self.times.partition_point(|&ti| ti <= t).max(1) - 1;
+        match self.values.get(i) {
+            Some(v) => *v,
+            None => self.values_deg.get(i).map_or(0.0, |v| v.to_radians()),
+        }
+    }
+}
+
+/// `kind = "sine"`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct SineReference {
     pub amplitude: Option<f64>,
     pub amplitude_deg: Option<f64>,
-    pub period: Option<f64>,
+    /// Period (s).
+    pub period: f64,
     pub offset: Option<f64>,
     pub offset_deg: Option<f64>,
-    /// Bandwidth of the fourth-order prefilter (rad/s).
     pub prefilter_omega: Option<f64>,
-    /// `waypoints`: the path's points `[north, east]` (m).
-    #[serde(default)]
+}
+
+/// `kind = "waypoints"`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaypointsReference {
+    /// The path's points `[north, east]` (m).
     pub waypoints: Vec<[f64; 2]>,
-    /// `waypoints`: lookahead distance (m); default twice the hull length.
+    /// Lookahead distance (m); default twice the hull length.
     pub lookahead: Option<f64>,
-    /// `waypoints`: radius of acceptance around each waypoint (m); default the lookahead.
+    /// Radius of acceptance around each waypoint (m); default the lookahead.
     pub acceptance: Option<f64>,
-    /// `altitude`: the altimeter's name; default the first altimeter of the world.
+    /// Bandwidth of the prefilter (rad/s).
+    pub prefilter_omega: Option<f64>,
+}
+
+/// `kind = "altitude"`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AltitudeReference {
+    /// Altitude above the seabed (m).
+    pub value: f64,
+    /// The altimeter's name; default the first altimeter of the world.
     pub sensor: Option<String>,
+    /// Bandwidth of the prefilter (rad/s).
+    pub prefilter_omega: Option<f64>,
 }
 
 impl Reference {
+    /// The kind's name, as in scene files.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            Reference::Constant(_) => "constant",
+            Reference::Steps(_) => "steps",
+            Reference::Sine(_) => "sine",
+            Reference::Piecewise(_) => "piecewise",
+            Reference::Waypoints(_) => "waypoints",
+            Reference::Altitude(_) => "altitude",
+        }
+    }
+
+    /// The prefilter bandwidth (rad/s), when the scene sets it.
+    pub fn prefilter_omega(&self) -> Option<f64> {
+        match self {
+            Reference::Constant(r) => r.prefilter_omega,
+            Reference::Steps(r) | Reference::Piecewise(r) => r.prefilter_omega,
+            Reference::Sine(r) => r.prefilter_omega,
+            Reference::Waypoints(r) => r.prefilter_omega,
+            Reference::Altitude(r) => r.prefilter_omega,
+        }
+    }
+
+    /// `true` for a piecewise-constant reference (each change starts a metrics segment).
+    pub fn is_stepwise(&self) -> bool {
+        matches!(self, Reference::Constant(_) | Reference::Steps(_))
+    }
+
     /// Value at time t in SI units (rad or m).
     pub fn at(&self, t: f64) -> f64 {
         let deg =
             |rad: Option<f64>, deg: Option<f64>| rad.or(deg.map(f64::to_radians)).unwrap_or(0.0);
-        match self.kind {
-            ReferenceKind::Constant => deg(self.value, self.value_deg),
-            ReferenceKind::Steps => {
-                let i = self.times.partition_point(|&ti| ti <= t).max(1) - 1;
-                match self.values.get(i) {
-                    Some(v) => *v,
-                    None => self.values_deg.get(i).map_or(0.0, |v| v.to_radians()),
-                }
-            }
-            ReferenceKind::Piecewise => {
-                let v: Vec<f64> = if self.values.is_empty() {
-                    self.values_deg.iter().map(|v| v.to_radians()).collect()
-                } else {
-                    self.values.clone()
-                };
-                piecewise_linear(&self.times, &v, t)
-            }
+        match self {
+            Reference::Constant(r) => deg(r.value, r.value_deg),
+            Reference::Steps(r) => r.step_at(t),
+            Reference::Piecewise(r) => piecewise_linear(&r.times, &r.si_values(), t),
             // Set from the vehicle's state by the runner's guidance, not from time.
-            ReferenceKind::Waypoints | ReferenceKind::Altitude => f64::NAN,
-            ReferenceKind::Sine => {
-                let a = deg(self.amplitude, self.amplitude_deg);
-                let o = deg(self.offset, self.offset_deg);
-                let period = self.period.unwrap_or(1.0);
-                o + a * (2.0 * std::f64::consts::PI * t / period).sin()
+            Reference::Waypoints(_) | Reference::Altitude(_) => f64::NAN,
+            Reference::Sine(r) => {
+                let a = deg(r.amplitude, r.amplitude_deg);
+                let o = deg(r.offset, r.offset_deg);
+                o + a * (2.0 * std::f64::consts::PI * t / r.period).sin()
             }
         }
     }
@@ -364,18 +429,172 @@ pub struct CurrentSpec {
     pub vertical: f64,
 }
 
-/// Controller kinds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ControllerKind {
+/// One plane's controller: its `kind` and that kind's keys. A key of another kind (a `kp`
+/// on a `ude-smc`) is an error at its line that lists the kind's keys. Defaults live here,
+/// in the `default_*` functions, and `docs/SCENES.md` states the same (a test compares).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum ControllerSpec {
     /// Seed eq. 30 + 31 + 39.
-    UdeSmc,
+    UdeSmc(UdeSmcSpec),
     /// Seed eq. 55.
-    Smc,
+    Smc(SmcSpec),
     /// Seed eq. 54.
-    Pid,
+    Pid(PidSpec),
     /// A fin command schedule (`times`, `values` or `values_deg`).
-    OpenLoop,
+    OpenLoop(OpenLoopSpec),
+}
+
+/// The default reaching gain K (1/s), seed Sec. 7.
+pub fn default_k() -> f64 {
+    1.0
+}
+/// The default UDE filter time constant tau (s), docs/PAPER.md.
+pub fn default_tau() -> f64 {
+    0.1
+}
+/// The default PID derivative filter time constant (s).
+pub fn default_derivative_filter() -> f64 {
+    0.1
+}
+/// The default fin limit (rad), the seed paper's runs.
+pub const DEFAULT_FIN_MAX: f64 = 0.5;
+
+/// UDE-based sliding mode control (seed eq. 30, 31, 39).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct UdeSmcSpec {
+    /// Sliding surface S, given.
+    pub surface: Option<[f64; 3]>,
+    /// Sliding surface designed by LQR with these state weights.
+    pub surface_lqr: Option<[f64; 3]>,
+    #[serde(default = "default_k")]
+    pub k: f64,
+    #[serde(default = "default_tau")]
+    pub tau: f64,
+    pub fin_max: Option<f64>,
+    pub fin_max_deg: Option<f64>,
+    pub fin_rate_deg: Option<f64>,
+}
+
+/// Sliding mode control with a known bound (seed eq. 55).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct SmcSpec {
+    pub surface: Option<[f64; 3]>,
+    pub surface_lqr: Option<[f64; 3]>,
+    #[serde(default = "default_k")]
+    pub k: f64,
+    /// The bound on the lumped uncertainty (rad): no default suits every plant.
+    pub rho: f64,
+    pub boundary_layer: Option<f64>,
+    #[serde(default)]
+    pub paper_form: bool,
+    pub fin_max: Option<f64>,
+    pub fin_max_deg: Option<f64>,
+    pub fin_rate_deg: Option<f64>,
+}
+
+/// PID (seed eq. 54), with given gains or gains designed by loop shaping.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct PidSpec {
+    pub kp: Option<f64>,
+    pub ki: Option<f64>,
+    pub kd: Option<f64>,
+    /// PID gains designed on the nominal linear model instead of given.
+    pub tune: Option<PidTune>,
+    #[serde(default = "default_derivative_filter")]
+    pub derivative_filter: f64,
+    pub fin_max: Option<f64>,
+    pub fin_max_deg: Option<f64>,
+    pub fin_rate_deg: Option<f64>,
+}
+
+/// A fin command schedule: `values[i]` (rad, or `values_deg`) from `times[i]` on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+pub struct OpenLoopSpec {
+    pub times: Vec<f64>,
+    #[serde(default)]
+    pub values: Vec<f64>,
+    #[serde(default)]
+    pub values_deg: Vec<f64>,
+    pub fin_max: Option<f64>,
+    pub fin_max_deg: Option<f64>,
+    pub fin_rate_deg: Option<f64>,
+}
+
+impl OpenLoopSpec {
+    /// The open-loop command at time t (rad).
+    pub fn schedule(&self, t: f64) -> f64 {
+        let i = self.times.partition_point(|&ti| ti <= t);
+        let pick = |v: &[f64]| {
+            if i == 0 {
+                v.first().copied()
+            } else {
+                v.get(i - 1).copied()
+            }
+        };
+        pick(&self.values)
+            .or(pick(&self.values_deg).map(f64::to_radians))
+            .unwrap_or(0.0)
+    }
+}
+
+/// The fin keys every controller kind has.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FinKeys {
+    /// Fin limit (rad).
+    pub fin_max: Option<f64>,
+    /// Fin limit (deg).
+    pub fin_max_deg: Option<f64>,
+    /// Fin rate limit (deg/s); none by default.
+    pub fin_rate_deg: Option<f64>,
+}
+
+impl ControllerSpec {
+    /// The kind's name, as in scene files.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            ControllerSpec::UdeSmc(_) => "ude-smc",
+            ControllerSpec::Smc(_) => "smc",
+            ControllerSpec::Pid(_) => "pid",
+            ControllerSpec::OpenLoop(_) => "open-loop",
+        }
+    }
+
+    /// `true` for an open-loop schedule.
+    pub fn is_open_loop(&self) -> bool {
+        matches!(self, ControllerSpec::OpenLoop(_))
+    }
+
+    /// The fin keys of whichever kind.
+    pub fn fins(&self) -> FinKeys {
+        let (fin_max, fin_max_deg, fin_rate_deg) = match self {
+            ControllerSpec::UdeSmc(c) => (c.fin_max, c.fin_max_deg, c.fin_rate_deg),
+            ControllerSpec::Smc(c) => (c.fin_max, c.fin_max_deg, c.fin_rate_deg),
+            ControllerSpec::Pid(c) => (c.fin_max, c.fin_max_deg, c.fin_rate_deg),
+            ControllerSpec::OpenLoop(c) => (c.fin_max, c.fin_max_deg, c.fin_rate_deg),
+        };
+        FinKeys {
+            fin_max,
+            fin_max_deg,
+            fin_rate_deg,
+        }
+    }
+
+    /// The fin limit (rad); default [`DEFAULT_FIN_MAX`].
+    pub fn fin_max(&self) -> f64 {
+        let f = self.fins();
+        f.fin_max
+            .or(f.fin_max_deg.map(f64::to_radians))
+            .unwrap_or(DEFAULT_FIN_MAX)
+    }
 }
 
 /// One controller set: a controller per plane, simulated together.
@@ -412,66 +631,6 @@ impl Schedule {
     pub fn at(&self, t: f64) -> f64 {
         let i = self.times.partition_point(|&ti| ti <= t).max(1) - 1;
         self.values.get(i).copied().unwrap_or(f64::NAN)
-    }
-}
-
-/// One plane's controller.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
-pub struct ControllerSpec {
-    pub kind: ControllerKind,
-    /// Sliding surface S, given.
-    pub surface: Option<[f64; 3]>,
-    /// Sliding surface designed by LQR with these state weights.
-    pub surface_lqr: Option<[f64; 3]>,
-    pub k: Option<f64>,
-    pub tau: Option<f64>,
-    pub rho: Option<f64>,
-    pub boundary_layer: Option<f64>,
-    #[serde(default)]
-    pub paper_form: bool,
-    pub kp: Option<f64>,
-    pub ki: Option<f64>,
-    pub kd: Option<f64>,
-    /// PID gains designed on the nominal linear model instead of given.
-    pub tune: Option<PidTune>,
-    pub derivative_filter: Option<f64>,
-    /// Fin limit (rad); default 0.5.
-    pub fin_max: Option<f64>,
-    /// Fin limit (deg).
-    pub fin_max_deg: Option<f64>,
-    /// Fin rate limit (deg/s); default none.
-    pub fin_rate_deg: Option<f64>,
-    #[serde(default)]
-    pub times: Vec<f64>,
-    #[serde(default)]
-    pub values: Vec<f64>,
-    #[serde(default)]
-    pub values_deg: Vec<f64>,
-}
-
-impl ControllerSpec {
-    /// The fin limit (rad).
-    pub fn fin_max(&self) -> f64 {
-        self.fin_max
-            .or(self.fin_max_deg.map(f64::to_radians))
-            .unwrap_or(0.5)
-    }
-
-    /// The open-loop command at time t (rad).
-    pub fn schedule(&self, t: f64) -> f64 {
-        let i = self.times.partition_point(|&ti| ti <= t);
-        let pick = |v: &[f64]| {
-            if i == 0 {
-                v.first().copied()
-            } else {
-                v.get(i - 1).copied()
-            }
-        };
-        pick(&self.values)
-            .or(pick(&self.values_deg).map(f64::to_radians))
-            .unwrap_or(0.0)
     }
 }
 
@@ -685,24 +844,12 @@ mod tests {
 
     #[test]
     fn piecewise_reference_interpolates_between_its_points_and_holds_outside() {
-        let r = Reference {
-            kind: ReferenceKind::Piecewise,
-            value: None,
-            value_deg: None,
+        let r = Reference::Piecewise(TableReference {
             times: vec![10.0, 20.0, 40.0],
             values: vec![5.0, 15.0, 15.0],
             values_deg: vec![],
-            amplitude: None,
-            amplitude_deg: None,
-            period: None,
-            offset: None,
-            offset_deg: None,
             prefilter_omega: None,
-            waypoints: vec![],
-            lookahead: None,
-            acceptance: None,
-            sensor: None,
-        };
+        });
         for (t, want) in [
             (0.0, 5.0),
             (10.0, 5.0),

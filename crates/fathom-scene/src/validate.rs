@@ -1,8 +1,8 @@
 //! Range and consistency checks; each failure names its key path.
 
 use crate::{
-    ControllerKind, ControllerSpec, CurrentKind, CurrentSpec, ObstacleShape, Plane, PlantKind,
-    Reference, ReferenceKind, Scene, WorldSpec,
+    ControllerSpec, CurrentKind, CurrentSpec, ObstacleShape, OpenLoopSpec, PidSpec, Plane,
+    PlantKind, Reference, Scene, TableReference, WaypointsReference, WorldSpec,
 };
 
 type Check = Result<(), (String, String)>;
@@ -115,7 +115,7 @@ pub(crate) fn validate(s: &Scene) -> Check {
                         ));
                     }
                     controller(&path, spec)?;
-                    if spec.kind != ControllerKind::OpenLoop {
+                    if !spec.is_open_loop() {
                         let reference = match plane {
                             Plane::Steering => &s.reference.steering,
                             Plane::Diving => &s.reference.diving,
@@ -148,9 +148,9 @@ pub(crate) fn validate(s: &Scene) -> Check {
         if let Some(r) = r {
             let key = format!("reference.{name}");
             reference(&key, r)?;
-            let (needs, plane) = match r.kind {
-                ReferenceKind::Waypoints => ("a waypoint path", "steering"),
-                ReferenceKind::Altitude => ("an altitude reference", "diving"),
+            let (needs, plane) = match r {
+                Reference::Waypoints(_) => ("a waypoint path", "steering"),
+                Reference::Altitude(_) => ("an altitude reference", "diving"),
                 _ => continue,
             };
             if name != plane {
@@ -165,7 +165,7 @@ pub(crate) fn validate(s: &Scene) -> Check {
                     format!("{needs} needs the nonlinear plant (a position and a seabed)"),
                 ));
             }
-            if r.kind == ReferenceKind::Altitude {
+            if let Reference::Altitude(r) = r {
                 let altimeters: Vec<&str> = s
                     .world
                     .iter()
@@ -231,8 +231,9 @@ pub(crate) fn validate(s: &Scene) -> Check {
     Ok(())
 }
 
-fn controller(path: &str, c: &ControllerSpec) -> Check {
-    if c.fin_max.is_some() && c.fin_max_deg.is_some() {
+fn fins(path: &str, c: &ControllerSpec) -> Check {
+    let f = c.fins();
+    if f.fin_max.is_some() && f.fin_max_deg.is_some() {
         return Err((
             format!("{path}.fin_max"),
             "give fin_max or fin_max_deg, not both".into(),
@@ -243,137 +244,133 @@ fn controller(path: &str, c: &ControllerSpec) -> Check {
         c.fin_max(),
         "the fin limit (saturation)",
     )?;
-    if let Some(r) = c.fin_rate_deg {
+    if let Some(r) = f.fin_rate_deg {
         positive(
             &format!("{path}.fin_rate_deg"),
             r,
             "the fin rate limit (deg/s)",
         )?;
     }
-    match c.kind {
-        ControllerKind::UdeSmc | ControllerKind::Smc => {
-            match (c.surface, c.surface_lqr) {
-                (Some(_), Some(_)) => {
-                    return Err((
-                        format!("{path}.surface_lqr"),
-                        "give surface or surface_lqr, not both".into(),
-                    ));
-                }
-                (None, None) => {
-                    return Err((format!("{path}.kind"), "a sliding-mode controller needs `surface = [..]` or `surface_lqr = [q1, q2, q3]`".into()));
-                }
-                (Some(s), None) => {
-                    if s.iter().any(|v| !v.is_finite()) {
-                        return Err((format!("{path}.surface"), "entries must be finite".into()));
-                    }
-                }
-                (None, Some(q)) => {
-                    if q.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
-                        return Err((
-                            format!("{path}.surface_lqr"),
-                            "LQR weights must be finite and > 0".into(),
-                        ));
-                    }
-                }
-            }
-            if let Some(k) = c.k {
-                positive(&format!("{path}.k"), k, "the reaching gain K (1/s)")?;
-            }
-            if c.kind == ControllerKind::UdeSmc {
-                if let Some(t) = c.tau {
-                    positive(
-                        &format!("{path}.tau"),
-                        t,
-                        "the UDE filter time constant tau (s)",
-                    )?;
-                }
-            } else {
-                match c.rho {
-                    Some(r) if r.is_finite() && r >= 0.0 => {}
-                    Some(r) => {
-                        return Err((format!("{path}.rho"), format!("must be >= 0, got {r}")));
-                    }
-                    None => {
-                        return Err((
-                            format!("{path}.kind"),
-                            "SMC needs `rho`, the bound on the lumped uncertainty (rad)".into(),
-                        ));
-                    }
-                }
-                if let Some(b) = c.boundary_layer {
-                    positive(&format!("{path}.boundary_layer"), b, "the boundary layer")?;
-                }
-            }
+    Ok(())
+}
+
+/// A sliding-mode controller's surface: given (finite) or by LQR (positive weights).
+fn surface(path: &str, given: Option<[f64; 3]>, lqr: Option<[f64; 3]>) -> Check {
+    match (given, lqr) {
+        (Some(_), Some(_)) => Err((
+            format!("{path}.surface_lqr"),
+            "give surface or surface_lqr, not both".into(),
+        )),
+        (None, None) => Err((
+            format!("{path}.kind"),
+            "a sliding-mode controller needs `surface = [..]` or `surface_lqr = [q1, q2, q3]`"
+                .into(),
+        )),
+        (Some(s), None) if s.iter().any(|v| !v.is_finite()) => {
+            Err((format!("{path}.surface"), "entries must be finite".into()))
         }
-        ControllerKind::Pid => {
-            if let Some(t) = c.tune {
-                if c.kp.is_some() || c.ki.is_some() || c.kd.is_some() {
-                    return Err((
-                        format!("{path}.tune"),
-                        "give the gains `kp`, `ki`, `kd` or `tune`, not both".into(),
-                    ));
-                }
-                positive(
-                    &format!("{path}.tune.crossover"),
-                    t.crossover,
-                    "the crossover (rad/s)",
-                )?;
-                positive(
-                    &format!("{path}.tune.integral_ratio"),
-                    t.integral_ratio,
-                    "the integral ratio",
-                )?;
-                if !(t.phase_margin_deg > 0.0 && t.phase_margin_deg < 90.0) {
-                    return Err((
-                        format!("{path}.tune.phase_margin_deg"),
-                        format!("must be in (0, 90) deg, got {}", t.phase_margin_deg),
-                    ));
-                }
-            } else {
-                for (name, v) in [("kp", c.kp), ("ki", c.ki), ("kd", c.kd)] {
-                    match v {
-                        Some(v) if v.is_finite() => {}
-                        Some(v) => {
-                            return Err((
-                                format!("{path}.{name}"),
-                                format!("must be finite, got {v}"),
-                            ));
-                        }
-                        None => {
-                            return Err((
-                                format!("{path}.kind"),
-                                format!("PID needs `{name}` (or `tune` to design the gains)"),
-                            ));
-                        }
-                    }
-                }
-            }
-            if let Some(t) = c.derivative_filter {
-                positive(
-                    &format!("{path}.derivative_filter"),
-                    t,
-                    "the derivative filter time constant (s)",
-                )?;
-            }
+        (None, Some(q)) if q.iter().any(|v| !(v.is_finite() && *v > 0.0)) => Err((
+            format!("{path}.surface_lqr"),
+            "LQR weights must be finite and > 0".into(),
+        )),
+        _ => Ok(()),
+    }
+}
+
+fn pid(path: &str, c: &PidSpec) -> Check {
+    if let Some(t) = c.tune {
+        if c.kp.is_some() || c.ki.is_some() || c.kd.is_some() {
+            return Err((
+                format!("{path}.tune"),
+                "give the gains `kp`, `ki`, `kd` or `tune`, not both".into(),
+            ));
         }
-        ControllerKind::OpenLoop => {
-            let n = c.values.len().max(c.values_deg.len());
-            if n == 0 || (!c.values.is_empty() && !c.values_deg.is_empty()) {
-                return Err((
-                    format!("{path}.values"),
-                    "an open-loop schedule needs `values` (rad) or `values_deg`, not both".into(),
-                ));
+        positive(
+            &format!("{path}.tune.crossover"),
+            t.crossover,
+            "the crossover (rad/s)",
+        )?;
+        positive(
+            &format!("{path}.tune.integral_ratio"),
+            t.integral_ratio,
+            "the integral ratio",
+        )?;
+        if !(t.phase_margin_deg > 0.0 && t.phase_margin_deg < 90.0) {
+            return Err((
+                format!("{path}.tune.phase_margin_deg"),
+                format!("must be in (0, 90) deg, got {}", t.phase_margin_deg),
+            ));
+        }
+    } else {
+        for (name, v) in [("kp", c.kp), ("ki", c.ki), ("kd", c.kd)] {
+            match v {
+                Some(v) if v.is_finite() => {}
+                Some(v) => {
+                    return Err((format!("{path}.{name}"), format!("must be finite, got {v}")));
+                }
+                None => {
+                    return Err((
+                        format!("{path}.kind"),
+                        format!("PID needs `{name}` (or `tune` to design the gains)"),
+                    ));
+                }
             }
-            if c.times.len() != n {
-                return Err((
-                    format!("{path}.times"),
-                    format!("{} times for {n} values", c.times.len()),
-                ));
-            }
-            times(&format!("{path}.times"), &c.times)?;
         }
     }
-    Ok(())
+    positive(
+        &format!("{path}.derivative_filter"),
+        c.derivative_filter,
+        "the derivative filter time constant (s)",
+    )
+}
+
+fn open_loop(path: &str, c: &OpenLoopSpec) -> Check {
+    let n = c.values.len().max(c.values_deg.len());
+    if n == 0 || (!c.values.is_empty() && !c.values_deg.is_empty()) {
+        return Err((
+            format!("{path}.values"),
+            "an open-loop schedule needs `values` (rad) or `values_deg`, not both".into(),
+        ));
+    }
+    if c.times.len() != n {
+        return Err((
+            format!("{path}.times"),
+            format!("{} times for {n} values", c.times.len()),
+        ));
+    }
+    times(&format!("{path}.times"), &c.times)
+}
+
+fn controller(path: &str, c: &ControllerSpec) -> Check {
+    fins(path, c)?;
+    let k = |k: f64| positive(&format!("{path}.k"), k, "the reaching gain K (1/s)");
+    match c {
+        ControllerSpec::UdeSmc(u) => {
+            surface(path, u.surface, u.surface_lqr)?;
+            k(u.k)?;
+            positive(
+                &format!("{path}.tau"),
+                u.tau,
+                "the UDE filter time constant tau (s)",
+            )
+        }
+        ControllerSpec::Smc(m) => {
+            surface(path, m.surface, m.surface_lqr)?;
+            k(m.k)?;
+            if !(m.rho.is_finite() && m.rho >= 0.0) {
+                return Err((
+                    format!("{path}.rho"),
+                    format!("must be >= 0, got {}", m.rho),
+                ));
+            }
+            match m.boundary_layer {
+                Some(b) => positive(&format!("{path}.boundary_layer"), b, "the boundary layer"),
+                None => Ok(()),
+            }
+        }
+        ControllerSpec::Pid(p) => pid(path, p),
+        ControllerSpec::OpenLoop(o) => open_loop(path, o),
+    }
 }
 
 fn current(c: &CurrentSpec) -> Check {
@@ -605,99 +602,88 @@ fn times(path: &str, t: &[f64]) -> Check {
     Ok(())
 }
 
+/// `values` or `values_deg` (not both), one time per value, increasing.
+fn table(path: &str, r: &TableReference, what: &str) -> Check {
+    let n = r.values.len().max(r.values_deg.len());
+    if n == 0 || (!r.values.is_empty() && !r.values_deg.is_empty()) {
+        return Err((
+            format!("{path}.values"),
+            format!("{what} need `values` or `values_deg`, not both"),
+        ));
+    }
+    if r.times.len() != n {
+        return Err((
+            format!("{path}.times"),
+            format!("{} times for {n} values", r.times.len()),
+        ));
+    }
+    times(&format!("{path}.times"), &r.times)
+}
+
+fn waypoints(path: &str, r: &WaypointsReference) -> Check {
+    if r.waypoints.len() < 2 {
+        return Err((
+            format!("{path}.waypoints"),
+            format!(
+                "a path needs at least 2 waypoints, got {}",
+                r.waypoints.len()
+            ),
+        ));
+    }
+    if r.waypoints.iter().flatten().any(|v| !v.is_finite()) {
+        return Err((
+            format!("{path}.waypoints"),
+            "every waypoint must be finite".into(),
+        ));
+    }
+    if let Some(i) = r
+        .waypoints
+        .windows(2)
+        .position(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]) <= 0.0)
+    {
+        return Err((
+            format!("{path}.waypoints"),
+            format!("waypoints {} and {} are the same point", i + 1, i + 2),
+        ));
+    }
+    for (k, v) in [("lookahead", r.lookahead), ("acceptance", r.acceptance)] {
+        if let Some(v) = v {
+            positive(&format!("{path}.{k}"), v, k)?;
+        }
+    }
+    Ok(())
+}
+
 fn reference(path: &str, r: &Reference) -> Check {
-    if let Some(w) = r.prefilter_omega {
+    if let Some(w) = r.prefilter_omega() {
         positive(
             &format!("{path}.prefilter_omega"),
             w,
             "the prefilter bandwidth (rad/s)",
         )?;
     }
-    match r.kind {
-        ReferenceKind::Constant => {
-            if r.value.is_some() == r.value_deg.is_some() {
+    match r {
+        Reference::Constant(c) => {
+            if c.value.is_some() == c.value_deg.is_some() {
                 return Err((
                     format!("{path}.kind"),
                     "a constant reference needs `value` or `value_deg`".into(),
                 ));
             }
+            Ok(())
         }
-        ReferenceKind::Steps | ReferenceKind::Piecewise => {
-            let n = r.values.len().max(r.values_deg.len());
-            if n == 0 || (!r.values.is_empty() && !r.values_deg.is_empty()) {
-                return Err((
-                    format!("{path}.values"),
-                    format!(
-                        "{} need `values` or `values_deg`, not both",
-                        if r.kind == ReferenceKind::Steps {
-                            "steps"
-                        } else {
-                            "a piecewise reference"
-                        }
-                    ),
-                ));
-            }
-            if r.times.len() != n {
-                return Err((
-                    format!("{path}.times"),
-                    format!("{} times for {n} values", r.times.len()),
-                ));
-            }
-            times(&format!("{path}.times"), &r.times)?;
-        }
-        ReferenceKind::Waypoints => {
-            if r.waypoints.len() < 2 {
-                return Err((
-                    format!("{path}.waypoints"),
-                    format!(
-                        "a path needs at least 2 waypoints, got {}",
-                        r.waypoints.len()
-                    ),
-                ));
-            }
-            if r.waypoints.iter().flatten().any(|v| !v.is_finite()) {
-                return Err((
-                    format!("{path}.waypoints"),
-                    "every waypoint must be finite".into(),
-                ));
-            }
-            if let Some(i) = r
-                .waypoints
-                .windows(2)
-                .position(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]) <= 0.0)
-            {
-                return Err((
-                    format!("{path}.waypoints"),
-                    format!("waypoints {} and {} are the same point", i + 1, i + 2),
-                ));
-            }
-            for (k, v) in [("lookahead", r.lookahead), ("acceptance", r.acceptance)] {
-                if let Some(v) = v {
-                    positive(&format!("{path}.{k}"), v, k)?;
-                }
-            }
-        }
-        ReferenceKind::Altitude => match r.value {
-            Some(v) => positive(&format!("{path}.value"), v, "the altitude (m)")?,
-            None => {
-                return Err((
-                    format!("{path}.kind"),
-                    "an altitude reference needs `value`, the altitude above the seabed (m)".into(),
-                ));
-            }
-        },
-        ReferenceKind::Sine => {
-            if r.amplitude.is_some() == r.amplitude_deg.is_some() {
+        Reference::Steps(t) => table(path, t, "steps"),
+        Reference::Piecewise(t) => table(path, t, "a piecewise reference"),
+        Reference::Waypoints(w) => waypoints(path, w),
+        Reference::Altitude(a) => positive(&format!("{path}.value"), a.value, "the altitude (m)"),
+        Reference::Sine(sine) => {
+            if sine.amplitude.is_some() == sine.amplitude_deg.is_some() {
                 return Err((
                     format!("{path}.kind"),
                     "a sine needs `amplitude` or `amplitude_deg`".into(),
                 ));
             }
-            match r.period {
-                Some(p) => positive(&format!("{path}.period"), p, "the period (s)")?,
-                None => return Err((format!("{path}.kind"), "a sine needs `period` (s)".into())),
-            }
+            positive(&format!("{path}.period"), sine.period, "the period (s)")
         }
     }
-    Ok(())
 }

@@ -338,7 +338,7 @@ fn open_loop_only(scene: &Scene) -> bool {
         [&c.steering, &c.diving]
             .into_iter()
             .flatten()
-            .all(|s| s.kind == fathom_scene::ControllerKind::OpenLoop)
+            .all(fathom_scene::ControllerSpec::is_open_loop)
     })
 }
 

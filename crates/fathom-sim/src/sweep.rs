@@ -132,7 +132,7 @@ fn follows_waypoints(scene: &Scene) -> bool {
         .reference
         .steering
         .as_ref()
-        .is_some_and(|r| r.kind == fathom_scene::ReferenceKind::Waypoints)
+        .is_some_and(|r| matches!(r, fathom_scene::Reference::Waypoints(_)))
 }
 
 fn planes(scene: &Scene) -> Vec<&'static str> {

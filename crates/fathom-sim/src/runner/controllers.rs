@@ -1,13 +1,13 @@
 //! A plane's controller, designed from its scene spec on the nominal plane model.
 
 use fathom_control::{Controller, Measurement, Pid, PidGains, Plant, SlidingSurface, Smc, UdeSmc};
-use fathom_scene::{ControllerKind, ControllerSpec};
+use fathom_scene::{ControllerSpec, OpenLoopSpec, PidSpec};
 use nalgebra::RowVector3;
 
 use crate::SimError;
 
 /// A fin schedule as a controller.
-struct OpenLoop(ControllerSpec);
+struct OpenLoop(OpenLoopSpec);
 
 impl Controller for OpenLoop {
     fn command(&mut self, m: &Measurement) -> f64 {
@@ -26,9 +26,15 @@ fn ctrl_err(key: &str, e: fathom_control::ControlError) -> SimError {
 /// A controller and its sliding surface, if it has one.
 pub(crate) type Built = (Box<dyn Controller>, Option<RowVector3<f64>>);
 
-/// The sliding surface of a sliding-mode spec: given, or designed by LQR.
-fn surface(key: &str, spec: &ControllerSpec, nominal: &Plant) -> Result<SlidingSurface, SimError> {
-    match (spec.surface, spec.surface_lqr) {
+/// The sliding surface of a sliding-mode spec: given, or designed by LQR (the scene
+/// guarantees one of the two).
+fn surface(
+    key: &str,
+    given: Option<[f64; 3]>,
+    lqr: Option<[f64; 3]>,
+    nominal: &Plant,
+) -> Result<SlidingSurface, SimError> {
+    match (given, lqr) {
         (Some(s), _) => {
             SlidingSurface::new(s, nominal).map_err(|e| ctrl_err(&format!("{key}.surface"), e))
         }
@@ -44,21 +50,20 @@ fn surface(key: &str, spec: &ControllerSpec, nominal: &Plant) -> Result<SlidingS
 
 /// PID gains: given, or designed by loop shaping on the nominal model the other
 /// controllers are designed on.
-fn pid_gains(spec: &ControllerSpec, nominal: &Plant) -> PidGains {
-    let derivative_filter = spec.derivative_filter.unwrap_or(0.1);
+fn pid_gains(spec: &PidSpec, nominal: &Plant) -> PidGains {
     match spec.tune {
         Some(t) => fathom_control::pid::tune(
             nominal,
             t.crossover,
             t.phase_margin_deg,
             t.integral_ratio,
-            derivative_filter,
+            spec.derivative_filter,
         ),
         None => PidGains {
             kp: spec.kp.unwrap_or(0.0),
             ki: spec.ki.unwrap_or(0.0),
             kd: spec.kd.unwrap_or(0.0),
-            derivative_filter,
+            derivative_filter: spec.derivative_filter,
         },
     }
 }
@@ -70,26 +75,23 @@ pub(crate) fn build(
     nominal: &Plant,
     period: f64,
 ) -> Result<Built, SimError> {
-    Ok(match spec.kind {
-        ControllerKind::UdeSmc => {
-            let s = surface(key, spec, nominal)?;
-            let k = spec.k.unwrap_or(1.0);
-            let tau = spec.tau.unwrap_or(0.1);
-            let c = UdeSmc::new(*nominal, s, k, tau, period).map_err(|e| ctrl_err(key, e))?;
-            (Box::new(c), Some(s.s))
+    Ok(match spec {
+        ControllerSpec::UdeSmc(c) => {
+            let s = surface(key, c.surface, c.surface_lqr, nominal)?;
+            let ude = UdeSmc::new(*nominal, s, c.k, c.tau, period).map_err(|e| ctrl_err(key, e))?;
+            (Box::new(ude), Some(s.s))
         }
-        ControllerKind::Smc => {
-            let s = surface(key, spec, nominal)?;
-            let (k, rho) = (spec.k.unwrap_or(1.0), spec.rho.unwrap_or(0.0));
-            let c = Smc::new(*nominal, s, k, rho, spec.boundary_layer)
+        ControllerSpec::Smc(c) => {
+            let s = surface(key, c.surface, c.surface_lqr, nominal)?;
+            let smc = Smc::new(*nominal, s, c.k, c.rho, c.boundary_layer)
                 .map_err(|e| ctrl_err(key, e))?
-                .with_paper_form(spec.paper_form);
-            (Box::new(c), Some(s.s))
+                .with_paper_form(c.paper_form);
+            (Box::new(smc), Some(s.s))
         }
-        ControllerKind::Pid => {
-            let pid = Pid::new(pid_gains(spec, nominal), period).map_err(|e| ctrl_err(key, e))?;
+        ControllerSpec::Pid(c) => {
+            let pid = Pid::new(pid_gains(c, nominal), period).map_err(|e| ctrl_err(key, e))?;
             (Box::new(pid), None)
         }
-        ControllerKind::OpenLoop => (Box::new(OpenLoop(spec.clone())), None),
+        ControllerSpec::OpenLoop(c) => (Box::new(OpenLoop(c.clone())), None),
     })
 }

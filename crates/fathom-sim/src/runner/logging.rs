@@ -1,7 +1,7 @@
 //! What recorders are told about a scenario before its first sample.
 
 use fathom_model::Plane;
-use fathom_scene::{PlantKind, ReferenceKind, Scene};
+use fathom_scene::{PlantKind, Reference, Scene};
 
 use crate::SimError;
 use crate::hull::HullShape;
@@ -21,12 +21,12 @@ fn plane_used(scene: &Scene, plane: Plane) -> bool {
 /// when the scene follows none.
 fn reference_path(scene: &Scene) -> Vec<[f64; 3]> {
     match &scene.reference.steering {
-        Some(r) if r.kind == ReferenceKind::Waypoints && scene.plant.kind != PlantKind::Linear => {
+        Some(Reference::Waypoints(r)) if scene.plant.kind != PlantKind::Linear => {
             let z = scene
                 .reference
                 .diving
                 .as_ref()
-                .filter(|d| d.kind == ReferenceKind::Constant)
+                .filter(|d| matches!(d, Reference::Constant(_)))
                 .map_or(scene.vehicle.initial.z.unwrap_or(0.0), |d| d.at(0.0));
             r.waypoints.iter().map(|w| [w[0], w[1], z]).collect()
         }

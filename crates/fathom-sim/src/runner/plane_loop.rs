@@ -6,7 +6,7 @@ use fathom_control::{
     Controller, DivingPrefilter, FinLimits, Measurement, Plant, SteeringPrefilter,
 };
 use fathom_model::Plane;
-use fathom_scene::{ControllerSpec, Reference, ReferenceKind};
+use fathom_scene::{ControllerSpec, Reference};
 use nalgebra::{RowVector3, Vector3};
 
 use crate::SimError;
@@ -38,13 +38,13 @@ impl Guidance {
         world: Option<&World>,
     ) -> Result<Self, SimError> {
         Ok(match reference {
-            Some(r) if r.kind == ReferenceKind::Waypoints => {
+            Some(Reference::Waypoints(r)) => {
                 let lookahead = r.lookahead.unwrap_or(2.0 * sc.hull.length());
                 let acceptance = r.acceptance.unwrap_or(lookahead);
                 Guidance::Los(Los::new(r.waypoints.clone(), lookahead, acceptance))
             }
-            Some(r) if r.kind == ReferenceKind::Altitude => Guidance::Altitude {
-                altitude: r.value.unwrap_or(0.0),
+            Some(Reference::Altitude(r)) => Guidance::Altitude {
+                altitude: r.value,
                 ray: world
                     .and_then(|w| w.altimeter_ray(r.sensor.as_deref()))
                     .ok_or_else(|| SimError::Scene {
@@ -128,9 +128,8 @@ impl PlaneLoop {
             Plane::Steering => scene.reference.steering.as_ref(),
             Plane::Diving => scene.reference.diving.as_ref(),
         };
-        let omega = reference.and_then(|r| r.prefilter_omega);
-        let stepwise = reference
-            .is_none_or(|r| matches!(r.kind, ReferenceKind::Constant | ReferenceKind::Steps));
+        let omega = reference.and_then(Reference::prefilter_omega);
+        let stepwise = reference.is_none_or(Reference::is_stepwise);
         let prefilter = match plane {
             Plane::Steering => Prefilter::Steering(SteeringPrefilter::new(
                 omega.unwrap_or(OMEGA_STEERING),
@@ -146,7 +145,10 @@ impl PlaneLoop {
         let guidance = Guidance::new(reference, &format!("reference.{plane}"), sc, world)?;
         let limits = FinLimits {
             max: spec.fin_max(),
-            rate: spec.fin_rate_deg.map_or(f64::INFINITY, f64::to_radians),
+            rate: spec
+                .fins()
+                .fin_rate_deg
+                .map_or(f64::INFINITY, f64::to_radians),
         };
         Ok(Self {
             plane,

@@ -5,13 +5,10 @@ use crate::{run, scene_file};
 #[test]
 fn line_of_sight_guidance_takes_the_vehicle_past_every_waypoint() {
     let scene = scene_file("scenes/missions/waypoints.toml");
-    let wps = scene
-        .reference
-        .steering
-        .as_ref()
-        .expect("steering")
-        .waypoints
-        .clone();
+    let Some(fathom_scene::Reference::Waypoints(path)) = &scene.reference.steering else {
+        panic!("the scene follows waypoints");
+    };
+    let wps = path.waypoints.clone();
     let (outcome, mem) = run(&scene);
     assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
     for run_name in ["ude-smc", "pid"] {
