@@ -17,6 +17,7 @@
 mod error;
 mod locate;
 mod schema;
+mod tagged;
 mod validate;
 
 pub use error::{SceneError, SourceLocation};
@@ -188,4 +189,123 @@ fn suggest(message: &str) -> Option<String> {
         .filter(|(d, c)| *d <= 3.max(c.len() / 3))
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c.to_owned())
+}
+
+#[cfg(test)]
+mod docs_defaults {
+    //! The defaults of the schema are the ones `docs/SCENES.md` states: each table row's
+    //! default column, read as numbers, equals what a minimal scene parses to.
+
+    use super::*;
+
+    const DOC: &str = include_str!("../../../docs/SCENES.md");
+
+    /// The numbers in the default column of the row whose key column is `keys`.
+    fn documented(keys: &str) -> Vec<f64> {
+        let row = DOC
+            .lines()
+            .find(|l| l.starts_with(&format!("| {keys} |")))
+            .unwrap_or_else(|| panic!("docs/SCENES.md has no row for {keys}"));
+        let default = row.split('|').nth(3).unwrap_or("");
+        default
+            .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == 'e' || c == '-'))
+            .filter_map(|w| w.trim_matches('e').parse().ok())
+            .collect()
+    }
+
+    fn minimal() -> Scene {
+        let text = r#"
+name = "defaults"
+[vehicle]
+model = "nps-auv2"
+[plant]
+kind = "nonlinear"
+speed = 1.2
+[simulation]
+duration = 1.0
+[reference.steering]
+kind = "constant"
+value = 0.0
+[reference.diving]
+kind = "constant"
+value = 10.0
+[environment]
+current = { speed = 0.1 }
+[[controller]]
+name = "a"
+steering = { kind = "ude-smc", surface = [0.01, 0.08, 0.05] }
+diving = { kind = "pid", tune = { crossover = 0.3 } }
+[world]
+seabed = { depth = 50.0 }
+[[world.sensor]]
+name = "sonar"
+kind = "sonar"
+max_range = 50.0
+"#;
+        SceneSource::new("defaults.toml", text)
+            .parse()
+            .unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    #[test]
+    fn every_default_in_the_schema_is_the_one_the_docs_state() {
+        let s = minimal();
+        let (ControllerSpec::UdeSmc(ude), Some(ControllerSpec::Pid(pid))) = (
+            s.controllers[0].steering.clone().expect("steering"),
+            s.controllers[0].diving.clone(),
+        ) else {
+            panic!("the kinds of the minimal scene");
+        };
+        let current = s.environment.current.expect("current");
+        let world = s.world.expect("world");
+        let sensor = &world.sensors[0];
+        let SensorKind::Sonar { beams, fov_deg } = sensor.kind else {
+            panic!("a sonar");
+        };
+        let tune = pid.tune.expect("tune");
+        let cases: Vec<(&str, Vec<f64>)> = vec![
+            ("`step`", vec![s.simulation.step]),
+            ("`rtol`, `atol`", vec![s.simulation.rtol, s.simulation.atol]),
+            ("`k`", vec![ude.k]),
+            ("`tau`", vec![ude.tau]),
+            ("`derivative_filter`", vec![pid.derivative_filter]),
+            (
+                "`fin_max` / `fin_max_deg`",
+                vec![
+                    s.controllers[0]
+                        .steering
+                        .as_ref()
+                        .expect("steering")
+                        .fin_max(),
+                ],
+            ),
+            ("`direction_deg`", vec![current.direction_deg]),
+            ("`vertical`", vec![current.vertical]),
+            ("`rate`", vec![sensor.rate]),
+            ("`noise_std`", vec![sensor.noise_std]),
+            ("`beams`, `fov_deg`", vec![beams as f64, fov_deg]),
+            ("`log_rate`", vec![s.output.log_rate]),
+            ("`settle`", vec![s.output.settle]),
+        ];
+        for (keys, want) in cases {
+            let got = documented(keys);
+            assert_eq!(
+                got, want,
+                "docs/SCENES.md row {keys}: documented {got:?}, schema {want:?}"
+            );
+        }
+        let tune_row = DOC
+            .lines()
+            .find(|l| l.starts_with("| `tune` |"))
+            .expect("a tune row");
+        for (k, v) in [
+            ("phase_margin_deg", tune.phase_margin_deg),
+            ("integral_ratio", tune.integral_ratio),
+        ] {
+            assert!(
+                tune_row.contains(&format!("{k} = {v}")),
+                "tune row: {k} = {v}"
+            );
+        }
+    }
 }

@@ -387,46 +387,56 @@ pub struct Uncertainty {
     pub bg: bool,
 }
 
-/// How the current speed varies in time.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum CurrentKind {
-    /// `speed` throughout.
-    #[default]
-    Constant,
+/// How the current speed varies in time: `kind` and that kind's keys.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum CurrentVariation {
+    /// `speed` throughout (the default kind).
+    Constant {},
     /// `speed + amplitude sin(2 pi t / period)`.
-    Sinusoidal,
+    Sinusoidal {
+        /// Amplitude of the speed variation (m/s).
+        amplitude: f64,
+        /// Period (s).
+        period: f64,
+    },
     /// `speed` plus a first-order Gauss-Markov deviation of standard deviation `sigma` and
     /// correlation time `time_constant`, drawn from `seed`.
-    GaussMarkov,
+    GaussMarkov {
+        /// Stationary standard deviation of the speed (m/s).
+        sigma: f64,
+        /// Correlation time (s).
+        time_constant: f64,
+        /// Seed of the noise (ChaCha8).
+        #[serde(default)]
+        seed: u64,
+    },
 }
 
-/// An ocean current in NED: horizontal speed and direction, and a vertical part.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// An ocean current in NED: horizontal speed and direction, and a vertical part, varying in
+/// time by its `kind` (`constant` by default).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct CurrentSpec {
-    /// `constant` (default), `sinusoidal` or `gauss-markov`.
-    #[serde(default)]
-    pub kind: CurrentKind,
     /// Horizontal speed, or its mean (m/s).
     pub speed: f64,
-    /// `sinusoidal`: amplitude of the speed variation (m/s).
-    pub amplitude: Option<f64>,
-    /// `sinusoidal`: period (s).
-    pub period: Option<f64>,
-    /// `gauss-markov`: stationary standard deviation of the speed (m/s).
-    pub sigma: Option<f64>,
-    /// `gauss-markov`: correlation time (s).
-    pub time_constant: Option<f64>,
-    /// `gauss-markov`: seed of the noise (ChaCha8).
-    #[serde(default)]
-    pub seed: u64,
     /// Direction it flows towards, from north (deg).
-    #[serde(default)]
     pub direction_deg: f64,
     /// Vertical component (m/s, down positive).
-    #[serde(default)]
     pub vertical: f64,
+    /// How the speed varies.
+    pub variation: CurrentVariation,
+}
+
+impl<'de> Deserialize<'de> for CurrentSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let mut t = crate::tagged::Parts::read(d)?;
+        Ok(Self {
+            speed: t.take("speed", || None)?,
+            direction_deg: t.take("direction_deg", || Some(0.0))?,
+            vertical: t.take("vertical", || Some(0.0))?,
+            variation: t.kind("kind", Some("constant"), "current")?,
+        })
+    }
 }
 
 /// One plane's controller: its `kind` and that kind's keys. A key of another kind (a `kp`
@@ -732,73 +742,132 @@ fn default_subdivide() -> usize {
     1
 }
 
-/// Obstacle shapes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+/// An obstacle's shape by `shape`, with that shape's keys (m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "shape", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum ObstacleShape {
-    /// `half_extents = [a, b, c]` along its x, y, z.
-    Box,
-    /// `radius`.
-    Sphere,
-    /// `radius`, `half_height` along its z axis.
-    Cylinder,
-    /// `radius`, `half_height` of the segment along its z axis.
-    Capsule,
+    /// A box of `half_extents = [a, b, c]` along its x, y, z.
+    Box {
+        /// Half extents (m).
+        half_extents: [f64; 3],
+    },
+    /// A sphere.
+    Sphere {
+        /// Radius (m).
+        radius: f64,
+    },
+    /// A cylinder along its z axis.
+    Cylinder {
+        /// Radius (m).
+        radius: f64,
+        /// Half its height (m).
+        half_height: f64,
+    },
+    /// A capsule: a segment along its z axis, swept by a sphere.
+    Capsule {
+        /// Radius (m).
+        radius: f64,
+        /// Half the segment's length (m).
+        half_height: f64,
+    },
 }
 
 /// One obstacle with its pose in NED.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ObstacleSpec {
     /// Name, reported in collision events.
     pub name: String,
-    pub shape: ObstacleShape,
     /// Centre in NED (m).
     pub position: [f64; 3],
-    /// Attitude `[roll, pitch, yaw]` (deg, zyx as the vehicle's).
-    #[serde(default)]
+    /// Attitude `[roll, pitch, yaw]` (deg, zyx as the vehicle's); default level.
     pub attitude_deg: [f64; 3],
-    pub half_extents: Option<[f64; 3]>,
-    pub radius: Option<f64>,
-    pub half_height: Option<f64>,
+    /// The shape and its size.
+    pub shape: ObstacleShape,
 }
 
-/// Range sensor kinds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+impl<'de> Deserialize<'de> for ObstacleSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let mut t = crate::tagged::Parts::read(d)?;
+        Ok(Self {
+            name: t.take("name", || None)?,
+            position: t.take("position", || None)?,
+            attitude_deg: t.take("attitude_deg", || Some([0.0; 3]))?,
+            shape: t.kind("shape", None, "obstacle")?,
+        })
+    }
+}
+
+/// Default sonar beams.
+pub fn default_beams() -> usize {
+    5
+}
+/// Default sonar fan width (deg).
+pub fn default_fov_deg() -> f64 {
+    60.0
+}
+/// Default sensor update rate (Hz).
+pub const DEFAULT_SENSOR_RATE: f64 = 10.0;
+
+/// Range sensor kinds, with each kind's keys.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum SensorKind {
     /// One ray, down by default.
-    Altimeter,
+    Altimeter {},
     /// A horizontal fan of `beams` rays over `fov_deg`, forward by default.
-    Sonar,
+    Sonar {
+        /// Number of beams (default 5).
+        #[serde(default = "default_beams")]
+        beams: usize,
+        /// The fan's width (deg, default 60).
+        #[serde(default = "default_fov_deg")]
+        fov_deg: f64,
+    },
 }
 
 /// A range sensor: rays from a mounting pose on the body.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[allow(missing_docs, reason = "documented in docs/SCENES.md")]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SensorSpec {
+    /// Name (unique).
     pub name: String,
-    pub kind: SensorKind,
-    /// Mounting position in the body frame (m).
-    #[serde(default)]
+    /// Mounting position in the body frame (m); default the origin.
     pub position: [f64; 3],
     /// Mounting attitude `[roll, pitch, yaw]` (deg) of the sensor frame, whose x axis is the
     /// boresight; default: pitch -90 (down) for an altimeter, 0 (forward) for a sonar.
     pub attitude_deg: Option<[f64; 3]>,
     /// Maximum range (m).
     pub max_range: f64,
-    /// Update rate (Hz); default 10.
-    pub rate: Option<f64>,
-    /// Standard deviation of the range noise (m), Gaussian, seeded.
-    #[serde(default)]
+    /// Update rate (Hz); default [`DEFAULT_SENSOR_RATE`].
+    pub rate: f64,
+    /// Standard deviation of the range noise (m), Gaussian, seeded; default 0.
     pub noise_std: f64,
-    #[serde(default)]
+    /// Seed of the noise.
     pub seed: u64,
-    /// Sonar: number of beams (default 5) and the fan's width (deg, default 60).
-    pub beams: Option<usize>,
-    pub fov_deg: Option<f64>,
+    /// The kind and its keys.
+    pub kind: SensorKind,
+}
+
+impl SensorSpec {
+    /// `true` for an altimeter.
+    pub fn is_altimeter(&self) -> bool {
+        matches!(self.kind, SensorKind::Altimeter {})
+    }
+}
+
+impl<'de> Deserialize<'de> for SensorSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let mut t = crate::tagged::Parts::read(d)?;
+        Ok(Self {
+            name: t.take("name", || None)?,
+            position: t.take("position", || Some([0.0; 3]))?,
+            attitude_deg: t.take("attitude_deg", || Some(None))?,
+            max_range: t.take("max_range", || None)?,
+            rate: t.take("rate", || Some(DEFAULT_SENSOR_RATE))?,
+            noise_std: t.take("noise_std", || Some(0.0))?,
+            seed: t.take("seed", || Some(0))?,
+            kind: t.kind("kind", None, "sensor")?,
+        })
+    }
 }
 
 fn default_log_rate() -> f64 {

@@ -1,7 +1,7 @@
 //! Range and consistency checks; each failure names its key path.
 
 use crate::{
-    ControllerSpec, CurrentKind, CurrentSpec, ObstacleShape, OpenLoopSpec, PidSpec, Plane,
+    ControllerSpec, CurrentSpec, CurrentVariation, ObstacleShape, OpenLoopSpec, PidSpec, Plane,
     PlantKind, Reference, Scene, TableReference, WaypointsReference, WorldSpec,
 };
 
@@ -170,7 +170,7 @@ pub(crate) fn validate(s: &Scene) -> Check {
                     .world
                     .iter()
                     .flat_map(|w| &w.sensors)
-                    .filter(|c| c.kind == crate::SensorKind::Altimeter)
+                    .filter(|c| c.is_altimeter())
                     .map(|c| c.name.as_str())
                     .collect();
                 let found = match &r.sensor {
@@ -385,39 +385,22 @@ fn current(c: &CurrentSpec) -> Check {
             "speed >= 0 and finite direction_deg, vertical are needed".into(),
         ));
     }
-    let given = |name: &str, v: Option<f64>| -> Result<f64, (String, String)> {
-        v.ok_or_else(|| {
-            (
-                format!("{key}.kind"),
-                format!(
-                    "a {} current needs `{name}`",
-                    match c.kind {
-                        CurrentKind::Constant => "constant",
-                        CurrentKind::Sinusoidal => "sinusoidal",
-                        CurrentKind::GaussMarkov => "gauss-markov",
-                    }
-                ),
-            )
-        })
-    };
-    match c.kind {
-        CurrentKind::Constant => {}
-        CurrentKind::Sinusoidal => {
-            let a = given("amplitude", c.amplitude)?;
-            if !(a.is_finite() && a >= 0.0) {
+    match c.variation {
+        CurrentVariation::Constant {} => {}
+        CurrentVariation::Sinusoidal { amplitude, period } => {
+            if !(amplitude.is_finite() && amplitude >= 0.0) {
                 return Err((
                     format!("{key}.amplitude"),
-                    format!("must be >= 0 m/s, got {a}"),
+                    format!("must be >= 0 m/s, got {amplitude}"),
                 ));
             }
-            positive(
-                &format!("{key}.period"),
-                given("period", c.period)?,
-                "the period (s)",
-            )?;
+            positive(&format!("{key}.period"), period, "the period (s)")?;
         }
-        CurrentKind::GaussMarkov => {
-            let sigma = given("sigma", c.sigma)?;
+        CurrentVariation::GaussMarkov {
+            sigma,
+            time_constant,
+            ..
+        } => {
             if !(sigma.is_finite() && sigma >= 0.0) {
                 return Err((
                     format!("{key}.sigma"),
@@ -426,7 +409,7 @@ fn current(c: &CurrentSpec) -> Check {
             }
             positive(
                 &format!("{key}.time_constant"),
-                given("time_constant", c.time_constant)?,
+                time_constant,
                 "the correlation time (s)",
             )?;
         }
@@ -489,33 +472,24 @@ fn world(w: &WorldSpec) -> Check {
         {
             return Err((format!("{key}.position"), "must be finite".into()));
         }
-        let need = |name: &str, v: Option<f64>| -> Check {
-            match v {
-                Some(v) => positive(&format!("{key}.{name}"), v, name),
-                None => Err((
-                    format!("{key}.shape"),
-                    format!("this shape needs `{name}` (m)"),
-                )),
-            }
-        };
+        let size = |name: &str, v: f64| positive(&format!("{key}.{name}"), v, name);
         match o.shape {
-            ObstacleShape::Box => match o.half_extents {
-                Some(h) => {
-                    for v in h {
-                        positive(&format!("{key}.half_extents"), v, "each half extent")?;
-                    }
+            ObstacleShape::Box { half_extents } => {
+                for v in half_extents {
+                    positive(&format!("{key}.half_extents"), v, "each half extent")?;
                 }
-                None => {
-                    return Err((
-                        format!("{key}.shape"),
-                        "a box needs `half_extents = [a, b, c]` (m)".into(),
-                    ));
-                }
-            },
-            ObstacleShape::Sphere => need("radius", o.radius)?,
-            ObstacleShape::Cylinder | ObstacleShape::Capsule => {
-                need("radius", o.radius)?;
-                need("half_height", o.half_height)?;
+            }
+            ObstacleShape::Sphere { radius } => size("radius", radius)?,
+            ObstacleShape::Cylinder {
+                radius,
+                half_height,
+            }
+            | ObstacleShape::Capsule {
+                radius,
+                half_height,
+            } => {
+                size("radius", radius)?;
+                size("half_height", half_height)?;
             }
         }
     }
@@ -530,30 +504,26 @@ fn world(w: &WorldSpec) -> Check {
             c.max_range,
             "the maximum range (m)",
         )?;
-        if let Some(r) = c.rate {
-            positive(&format!("{key}.rate"), r, "the update rate (Hz)")?;
-        }
+        positive(&format!("{key}.rate"), c.rate, "the update rate (Hz)")?;
         if !(c.noise_std.is_finite() && c.noise_std >= 0.0) {
             return Err((
                 format!("{key}.noise_std"),
                 format!("must be >= 0 m, got {}", c.noise_std),
             ));
         }
-        if let Some(b) = c.beams
-            && !(1..=64).contains(&b)
-        {
-            return Err((
-                format!("{key}.beams"),
-                format!("must be in 1..=64, got {b}"),
-            ));
-        }
-        if let Some(f) = c.fov_deg
-            && !(f > 0.0 && f <= 360.0)
-        {
-            return Err((
-                format!("{key}.fov_deg"),
-                format!("must be in (0, 360], got {f}"),
-            ));
+        if let crate::SensorKind::Sonar { beams, fov_deg } = c.kind {
+            if !(1..=64).contains(&beams) {
+                return Err((
+                    format!("{key}.beams"),
+                    format!("must be in 1..=64, got {beams}"),
+                ));
+            }
+            if !(fov_deg > 0.0 && fov_deg <= 360.0) {
+                return Err((
+                    format!("{key}.fov_deg"),
+                    format!("must be in (0, 360], got {fov_deg}"),
+                ));
+            }
         }
         if !c
             .position

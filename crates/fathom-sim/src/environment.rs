@@ -1,7 +1,7 @@
 //! The time-varying environment: the ocean current as the plant sees it, step by step.
 
 use fathom_model::{Current, GaussMarkov};
-use fathom_scene::{CurrentKind, CurrentSpec};
+use fathom_scene::{CurrentSpec, CurrentVariation};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
@@ -30,17 +30,22 @@ impl CurrentProcess {
     /// The process of `spec` (none: no current).
     pub fn new(spec: Option<CurrentSpec>) -> Self {
         let mut deviation = 0.0;
-        let gauss_markov = spec
-            .filter(|c| c.kind == CurrentKind::GaussMarkov)
-            .map(|c| {
+        let gauss_markov = match spec.map(|c| c.variation) {
+            Some(CurrentVariation::GaussMarkov {
+                sigma,
+                time_constant,
+                seed,
+            }) => {
                 let gm = GaussMarkov {
-                    time_constant: c.time_constant.unwrap_or(1.0),
-                    sigma: c.sigma.unwrap_or(0.0),
+                    time_constant,
+                    sigma,
                 };
-                let mut rng = ChaCha8Rng::seed_from_u64(c.seed);
+                let mut rng = ChaCha8Rng::seed_from_u64(seed);
                 deviation = gm.sigma * standard_normal(&mut rng);
-                (gm, rng)
-            });
+                Some((gm, rng))
+            }
+            _ => None,
+        };
         Self {
             spec,
             gauss_markov,
@@ -53,13 +58,12 @@ impl CurrentProcess {
         let Some(c) = self.spec else {
             return Current::NONE;
         };
-        let speed = match c.kind {
-            CurrentKind::Constant => c.speed,
-            CurrentKind::Sinusoidal => {
-                let (a, period) = (c.amplitude.unwrap_or(0.0), c.period.unwrap_or(1.0));
-                c.speed + a * (2.0 * std::f64::consts::PI * t / period).sin()
+        let speed = match c.variation {
+            CurrentVariation::Constant {} => c.speed,
+            CurrentVariation::Sinusoidal { amplitude, period } => {
+                c.speed + amplitude * (2.0 * std::f64::consts::PI * t / period).sin()
             }
-            CurrentKind::GaussMarkov => c.speed + self.deviation,
+            CurrentVariation::GaussMarkov { .. } => c.speed + self.deviation,
         };
         Current {
             speed: speed.max(0.0),
@@ -77,7 +81,8 @@ impl CurrentProcess {
 
     /// `true` when the current changes in time.
     pub fn varies(&self) -> bool {
-        self.spec.is_some_and(|c| c.kind != CurrentKind::Constant)
+        self.spec
+            .is_some_and(|c| !matches!(c.variation, CurrentVariation::Constant {}))
     }
 }
 
@@ -85,23 +90,29 @@ impl CurrentProcess {
 mod tests {
     use super::*;
 
-    fn spec(kind: CurrentKind) -> CurrentSpec {
+    fn spec(variation: CurrentVariation) -> CurrentSpec {
         CurrentSpec {
-            kind,
             speed: 0.5,
-            amplitude: Some(0.2),
-            period: Some(100.0),
-            sigma: Some(0.1),
-            time_constant: Some(20.0),
-            seed: 7,
             direction_deg: 90.0,
             vertical: 0.0,
+            variation,
+        }
+    }
+    const SINE: CurrentVariation = CurrentVariation::Sinusoidal {
+        amplitude: 0.2,
+        period: 100.0,
+    };
+    fn gauss_markov(seed: u64) -> CurrentVariation {
+        CurrentVariation::GaussMarkov {
+            sigma: 0.1,
+            time_constant: 20.0,
+            seed,
         }
     }
 
     #[test]
     fn sinusoidal_current_follows_its_formula() {
-        let p = CurrentProcess::new(Some(spec(CurrentKind::Sinusoidal)));
+        let p = CurrentProcess::new(Some(spec(SINE)));
         for t in [0.0, 25.0, 60.0, 75.0] {
             let want = 0.5 + 0.2 * (2.0 * std::f64::consts::PI * t / 100.0).sin();
             assert!((p.at(t).speed - want).abs() < 1e-15);
@@ -113,7 +124,7 @@ mod tests {
     fn gauss_markov_current_has_its_mean_spread_and_correlation_time() {
         // 20 000 correlation times at h = 1 s: the sample statistics are within a few
         // percent of the process's (standard error of the variance ~ sqrt(2 T / N)).
-        let mut p = CurrentProcess::new(Some(spec(CurrentKind::GaussMarkov)));
+        let mut p = CurrentProcess::new(Some(spec(gauss_markov(7))));
         let (h, n) = (1.0, 400_000);
         let mut xs = Vec::with_capacity(n);
         for _ in 0..n {
@@ -141,9 +152,7 @@ mod tests {
     #[test]
     fn the_same_seed_gives_the_same_current_and_another_seed_does_not() {
         let run = |seed| {
-            let mut s = spec(CurrentKind::GaussMarkov);
-            s.seed = seed;
-            let mut p = CurrentProcess::new(Some(s));
+            let mut p = CurrentProcess::new(Some(spec(gauss_markov(seed))));
             (0..100)
                 .map(|_| {
                     p.advance(0.1);

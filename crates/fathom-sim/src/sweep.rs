@@ -11,7 +11,7 @@
 
 use std::sync::atomic::AtomicBool;
 
-use fathom_scene::{CurrentKind, Scene, Uncertainty, UncertaintyPattern};
+use fathom_scene::{CurrentVariation, Scene, Uncertainty, UncertaintyPattern};
 use rayon::prelude::*;
 
 use crate::metrics::{PlaneMetrics, RunMetrics};
@@ -223,10 +223,10 @@ pub fn run_scene(base: &Scene, r: &SweepRun) -> Result<Scene, SimError> {
     u.pattern = UncertaintyPattern::Random;
     u.seed = r.seed;
     scene.environment.uncertainty = Some(u);
-    if let Some(c) = scene.environment.current.as_mut()
-        && c.kind == CurrentKind::GaussMarkov
+    if let Some(CurrentVariation::GaussMarkov { seed, .. }) =
+        scene.environment.current.as_mut().map(|c| &mut c.variation)
     {
-        c.seed = r.seed;
+        *seed = r.seed;
     }
     scene.output.recording = None;
     scene.output.csv = None;

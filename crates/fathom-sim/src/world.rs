@@ -258,8 +258,8 @@ fn mesh_of(vertices: &[Vector], triangles: &[[u32; 3]], pose: &Pose) -> Mesh {
 /// Unit directions of a sensor in the body frame.
 fn sensor_directions(s: &SensorSpec) -> Vec<Vector> {
     let [roll, pitch, yaw] = s.attitude_deg.unwrap_or(match s.kind {
-        SensorKind::Altimeter => [0.0, -90.0, 0.0],
-        SensorKind::Sonar => [0.0, 0.0, 0.0],
+        SensorKind::Altimeter {} => [0.0, -90.0, 0.0],
+        SensorKind::Sonar { .. } => [0.0, 0.0, 0.0],
     });
     let mount = DQuat::from_euler(
         EulerRot::ZYX,
@@ -268,10 +268,10 @@ fn sensor_directions(s: &SensorSpec) -> Vec<Vector> {
         roll.to_radians(),
     );
     let fan: Vec<f64> = match s.kind {
-        SensorKind::Altimeter => vec![0.0],
-        SensorKind::Sonar => {
-            let n = s.beams.unwrap_or(5);
-            let fov = s.fov_deg.unwrap_or(60.0).to_radians();
+        SensorKind::Altimeter {} => vec![0.0],
+        SensorKind::Sonar { beams, fov_deg } => {
+            let n = beams;
+            let fov = fov_deg.to_radians();
             if n == 1 {
                 vec![0.0]
             } else {
@@ -383,24 +383,23 @@ fn obstacle_shape(
     o: &ObstacleSpec,
     pose: &Pose,
 ) -> Result<(SharedShape, Pose, Mesh), SimError> {
-    let missing = |k: &str| world_err(format!("world.obstacle[{i}].{k}"), "missing");
+    let _ = i;
     Ok(match o.shape {
-        ObstacleShape::Box => {
-            let h = o.half_extents.ok_or_else(|| missing("half_extents"))?;
+        ObstacleShape::Box { half_extents: h } => {
             let s = Cuboid::new(Vector::new(h[0], h[1], h[2]));
             let (v, t) = s.to_trimesh();
             (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, pose))
         }
-        ObstacleShape::Sphere => {
-            let s = Ball::new(o.radius.ok_or_else(|| missing("radius"))?);
+        ObstacleShape::Sphere { radius } => {
+            let s = Ball::new(radius);
             let (v, t) = s.to_trimesh(16, 32);
             (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, pose))
         }
-        ObstacleShape::Cylinder => {
-            let s = Cylinder::new(
-                o.half_height.ok_or_else(|| missing("half_height"))?,
-                o.radius.ok_or_else(|| missing("radius"))?,
-            );
+        ObstacleShape::Cylinder {
+            radius,
+            half_height,
+        } => {
+            let s = Cylinder::new(half_height, radius);
             // parry's cylinder axis is its local y; the scene's is z.
             let local = Pose::from_rotation(DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2));
             let (v, t) = s.to_trimesh(32);
@@ -410,11 +409,11 @@ fn obstacle_shape(
                 mesh_of(&v, &t, &(*pose * local)),
             )
         }
-        ObstacleShape::Capsule => {
-            let s = Capsule::new_z(
-                o.half_height.ok_or_else(|| missing("half_height"))?,
-                o.radius.ok_or_else(|| missing("radius"))?,
-            );
+        ObstacleShape::Capsule {
+            radius,
+            half_height,
+        } => {
+            let s = Capsule::new_z(half_height, radius);
             let (v, t) = s.to_trimesh(16, 16);
             (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, pose))
         }
@@ -431,11 +430,11 @@ fn sensor(s: &SensorSpec) -> (Sensor, SensorGeometry) {
         max_range: s.max_range,
     };
     let sensor = Sensor {
-        altimeter: s.kind == SensorKind::Altimeter,
+        altimeter: s.is_altimeter(),
         origin: Vector::new(s.position[0], s.position[1], s.position[2]),
         directions,
         max_range: s.max_range,
-        period: 1.0 / s.rate.unwrap_or(10.0),
+        period: 1.0 / s.rate,
         next: 0.0,
         noise_std: s.noise_std,
         rng: ChaCha8Rng::seed_from_u64(s.seed),

@@ -87,15 +87,13 @@ fn a_collision_can_end_the_run_and_keeps_what_was_recorded() {
 fn altimeter(position: [f64; 3]) -> SensorSpec {
     SensorSpec {
         name: "alt".into(),
-        kind: SensorKind::Altimeter,
+        kind: SensorKind::Altimeter {},
         position,
         attitude_deg: None,
         max_range: 200.0,
-        rate: Some(10.0),
+        rate: 10.0,
         noise_std: 0.0,
         seed: 0,
-        beams: None,
-        fov_deg: None,
     }
 }
 

@@ -1,0 +1,65 @@
+//! Tables whose kind is picked by a key (`kind`, `shape`) and whose other keys depend on
+//! the kind, alongside keys every kind has: the common keys are taken out of the table, the
+//! rest is read as an internally tagged enum of per-kind structs that deny unknown keys, so
+//! a key of another kind is an error listing the kind's keys.
+
+use serde::de::{DeserializeOwned, Error};
+
+/// A table being taken apart.
+pub(crate) struct Parts(pub toml::Table);
+
+impl Parts {
+    /// Read the whole table.
+    pub fn read<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::Deserialize;
+        toml::Table::deserialize(d).map(Parts)
+    }
+
+    /// Take out the common key `key`, or its default when the table does not have it.
+    pub fn take<T: DeserializeOwned, E: Error>(
+        &mut self,
+        key: &str,
+        default: impl FnOnce() -> Option<T>,
+    ) -> Result<T, E> {
+        match self.0.remove(key) {
+            Some(v) => v
+                .try_into()
+                .map_err(|e: toml::de::Error| E::custom(format!("`{key}`: {}", e.message()))),
+            None => default().ok_or_else(|| E::custom(format!("missing field `{key}`"))),
+        }
+    }
+
+    /// The rest as the kind enum `K`, tagged by `tag` (`default_kind` when absent); a
+    /// missing key of the kind reads "a `<kind>` <what> needs `<key>`".
+    pub fn kind<K: DeserializeOwned, E: Error>(
+        mut self,
+        tag: &str,
+        default_kind: Option<&str>,
+        what: &str,
+    ) -> Result<K, E> {
+        if let (false, Some(d)) = (self.0.contains_key(tag), default_kind) {
+            self.0.insert(tag.into(), toml::Value::String(d.into()));
+        }
+        let kind = self
+            .0
+            .get(tag)
+            .and_then(|v| v.as_str())
+            .unwrap_or("")
+            .to_owned();
+        toml::Value::Table(self.0)
+            .try_into()
+            .map_err(|e: toml::de::Error| {
+                let m = e.message();
+                match m.strip_prefix("missing field `") {
+                    Some(rest) => E::custom(format!(
+                        "a {kind} {what} needs `{}`",
+                        rest.trim_end_matches('`')
+                    )),
+                    None => E::custom(m.replace(
+                        ", there are no fields",
+                        &format!(": the {kind} {what} has no keys of its own"),
+                    )),
+                }
+            })
+    }
+}
