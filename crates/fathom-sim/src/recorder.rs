@@ -30,10 +30,9 @@ pub struct VehicleSample {
     pub eta: [f64; 6],
     /// `[u v w p q r]` (m/s, rad/s).
     pub nu: [f64; 6],
-    /// Actual fin deflections `[delta_r delta_s delta_bp delta_bs]` (rad).
-    pub fins: [f64; 4],
-    /// Propeller speed (rpm).
-    pub n_rpm: f64,
+    /// The vehicle's actuators as they act, named by [`RunInfo::actuators`] (the first
+    /// `actuators.len()` entries; fins in rad, propellers in the unit their name says).
+    pub actuators: [f64; fathom_model::vehicles::MAX_ACTUATORS],
     /// The ocean current's velocity in NED `[north east down]` (m/s) over this step.
     pub current: [f64; 3],
 }
@@ -62,6 +61,8 @@ pub struct RunInfo {
     pub scene: String,
     /// Vehicle name (`nps-auv2`, `remus100`).
     pub vehicle: &'static str,
+    /// Names of the vehicle's actuators, in the order of [`VehicleSample::actuators`].
+    pub actuators: &'static [&'static str],
     /// The hull as a triangle mesh in body axes: the parry shape used for contacts (empty
     /// for a linear plant).
     pub hull: crate::world::Mesh,
@@ -160,6 +161,7 @@ pub struct CsvRecorder<W: Write> {
     steering: bool,
     diving: bool,
     vehicle: bool,
+    actuators: usize,
     rays: usize,
 }
 
@@ -171,6 +173,7 @@ impl<W: Write> CsvRecorder<W> {
             steering: false,
             diving: false,
             vehicle: false,
+            actuators: 0,
             rays: 0,
         }
     }
@@ -227,29 +230,13 @@ impl<W: Write> Recorder for CsvRecorder<W> {
                 }
             }
         }
+        self.actuators = info.actuators.len();
         if self.vehicle {
-            for c in [
-                "x",
-                "y",
-                "z",
-                "phi",
-                "theta",
-                "psi",
-                "u",
-                "v",
-                "w",
-                "p",
-                "q",
-                "r",
-                "delta_r",
-                "delta_s",
-                "delta_bp",
-                "delta_bs",
-                "n_rpm",
-                "current_n",
-                "current_e",
-                "current_d",
-            ] {
+            let pose = [
+                "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
+            ];
+            let current = ["current_n", "current_e", "current_d"];
+            for c in pose.iter().chain(info.actuators).chain(&current) {
                 cols.push(format!("vehicle_{c}"));
             }
         }
@@ -292,14 +279,13 @@ impl<W: Write> Recorder for CsvRecorder<W> {
                         .eta
                         .iter()
                         .chain(&v.nu)
-                        .chain(&v.fins)
-                        .chain(&[v.n_rpm])
+                        .chain(&v.actuators[..self.actuators])
                         .chain(&v.current)
                     {
                         row.push(fmt_value(*x));
                     }
                 }
-                None => row.extend(std::iter::repeat_n(String::new(), 20)),
+                None => row.extend(std::iter::repeat_n(String::new(), 15 + self.actuators)),
             }
         }
         for k in 0..self.rays {

@@ -11,7 +11,9 @@ pub mod nps_auv2_analytic;
 mod registry;
 pub mod remus100;
 
-pub use registry::{BuiltIn, KindVisitor, MassProperties, PaperModels, Physics, VehicleVisitor};
+pub use registry::{
+    BuiltIn, KindVisitor, MAX_ACTUATORS, MassProperties, PaperModels, Physics, VehicleVisitor,
+};
 
 registry::registry! {
     NpsAuv2 => nps_auv2::NpsAuv2,

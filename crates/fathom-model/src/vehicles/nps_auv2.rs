@@ -914,6 +914,17 @@ impl crate::BuiltIn for NpsAuv2 {
         &["crossflow_pitch_sign", "current_frame", "eps_prop"];
     const MASS_PARAMETERS: &'static [&'static str] = &["weight"];
     const INERTIA_PARAMETERS: &'static [&'static str] = &["i_x", "i_y", "i_z"];
+    const ACTUATOR_NAMES: &'static [&'static str] =
+        &["delta_r", "delta_s", "delta_bp", "delta_bs", "n_rpm"];
+
+    /// The four fins as they act (saturated states) and the propeller (rpm).
+    fn actuators(&self, x: &NpsAuv2State, u: &NpsAuv2Command, out: &mut [f64]) {
+        use crate::linearize::Trimmable;
+        for (k, o) in out.iter_mut().enumerate().take(4) {
+            *o = self.fin(x, u, k);
+        }
+        out[4] = Trimmable::propeller(self, x, u);
+    }
 
     /// `eps_prop`: the propeller's `1e-10` guard in `prop = 0.012 n / (u + eps_prop)` set
     /// to zero (docs/MODEL.md).

@@ -89,6 +89,13 @@ pub trait BuiltIn: Trimmable + Clone + std::fmt::Debug + Into<super::AnyVehicle>
     /// The parameters the `inertia` uncertainty option scales; empty when the inertia
     /// follows from the mass.
     const INERTIA_PARAMETERS: &'static [&'static str];
+    /// Names of the actuators as they act on the vehicle, with the unit in the name where
+    /// it is not SI (`delta_r`, `n_rpm`): the columns recorders write.
+    const ACTUATOR_NAMES: &'static [&'static str];
+
+    /// The actuators' values (rad, rpm, ...) at state `x` under command `u`, into
+    /// `out[..ACTUATOR_NAMES.len()]`.
+    fn actuators(&self, x: &Self::State, u: &Self::Command, out: &mut [f64]);
 
     /// The vehicle with these parameters and physics.
     fn build(params: Self::Params, physics: &Physics) -> Result<Self, ModelError>;
@@ -105,6 +112,9 @@ pub trait BuiltIn: Trimmable + Clone + std::fmt::Debug + Into<super::AnyVehicle>
         None
     }
 }
+
+/// The most actuators a vehicle may have (the fixed size of a sample's actuator array).
+pub const MAX_ACTUATORS: usize = 16;
 
 /// Generic code over every built-in vehicle, given one.
 pub trait VehicleVisitor {
@@ -218,6 +228,17 @@ impl super::AnyVehicle {
     /// The vehicle's name.
     pub fn name(&self) -> &'static str {
         self.kind().name()
+    }
+    /// Names of its actuators ([`BuiltIn::ACTUATOR_NAMES`]).
+    pub fn actuator_names(&self) -> &'static [&'static str] {
+        struct Names;
+        impl VehicleVisitor for Names {
+            type Output = &'static [&'static str];
+            fn visit<V: BuiltIn>(self, _v: &V) -> Self::Output {
+                V::ACTUATOR_NAMES
+            }
+        }
+        self.visit(Names)
     }
     /// The default vehicle of a kind (MSS physics, published parameters).
     pub fn default_of(kind: super::VehicleKind) -> Self {

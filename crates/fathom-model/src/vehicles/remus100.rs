@@ -565,6 +565,16 @@ impl crate::BuiltIn for Remus100 {
     // The density of its spheroid (MSS spheroid.m) scales mass and inertia together.
     const MASS_PARAMETERS: &'static [&'static str] = &["rho_mass"];
     const INERTIA_PARAMETERS: &'static [&'static str] = &[];
+    const ACTUATOR_NAMES: &'static [&'static str] = &["delta_r", "delta_s", "n_rpm"];
+
+    /// Rudder and stern plane as they act (saturated commands; no actuator states) and the
+    /// propeller (rpm).
+    fn actuators(&self, x: &Remus100State, u: &Remus100Command, out: &mut [f64]) {
+        use crate::linearize::Trimmable;
+        out[0] = self.fin(x, u, 0);
+        out[1] = self.fin(x, u, 1);
+        out[2] = Trimmable::propeller(self, x, u);
+    }
 
     /// `uniform_density`: one water density, 1026 kg/m^3 (MSS mixes 1025 and 1026).
     fn build(params: Remus100Params, physics: &crate::Physics) -> Result<Self, ModelError> {

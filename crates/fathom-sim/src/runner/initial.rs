@@ -61,7 +61,7 @@ fn linear_initial(init: &InitialState, plane: Plane) -> Vector3<f64> {
     }
 }
 
-fn nonlinear<V: Trimmable + 'static>(
+fn nonlinear<V: BuiltIn>(
     sc: &Scenario,
     vehicle: V,
     stepper: Stepper,

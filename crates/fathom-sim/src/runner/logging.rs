@@ -56,6 +56,11 @@ pub(crate) fn run_info(sc: &Scenario, drawn: bool) -> Result<RunInfo, SimError> 
     Ok(RunInfo {
         scene: scene.name.clone(),
         vehicle: sc.vehicle.name(),
+        actuators: if linear {
+            &[]
+        } else {
+            sc.vehicle.actuator_names()
+        },
         hull,
         world,
         reference_path: reference_path(scene),

@@ -2,7 +2,8 @@
 //! each step with the scene's integrator and the commands held (zero-order hold).
 
 use fathom_control::Plant;
-use fathom_model::linearize::Trimmable;
+use fathom_model::BuiltIn;
+use fathom_model::vehicles::MAX_ACTUATORS;
 use fathom_model::{Current, Dopri5, Integrator, ModelError, PerPlane, Plane, Rk4, StateVector};
 use fathom_scene::{IntegratorKind, SimulationSpec};
 use nalgebra::Vector3;
@@ -159,7 +160,7 @@ impl PlantSim for LinearSim {
 }
 
 /// The nonlinear 6-DOF vehicle in a current.
-pub(crate) struct NonlinearSim<V: Trimmable> {
+pub(crate) struct NonlinearSim<V: BuiltIn> {
     pub vehicle: V,
     pub x: V::State,
     /// The commands of the channels no plane controls (the propeller).
@@ -173,7 +174,7 @@ pub(crate) struct NonlinearSim<V: Trimmable> {
     pub overrides: Vec<(usize, f64)>,
 }
 
-impl<V: Trimmable> NonlinearSim<V> {
+impl<V: BuiltIn> NonlinearSim<V> {
     /// The command vector: the base, the fins (plus the matched disturbance) and overrides.
     fn command(&self, fins: PerPlane<f64>, t: f64) -> V::Command {
         let d = self.disturbance.at(t);
@@ -198,7 +199,7 @@ impl<V: Trimmable> NonlinearSim<V> {
     }
 }
 
-impl<V: Trimmable + 'static> PlantSim for NonlinearSim<V> {
+impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
     fn plane_state(&self, plane: Plane) -> Vector3<f64> {
         plane.of(&self.x)
     }
@@ -227,16 +228,12 @@ impl<V: Trimmable + 'static> PlantSim for NonlinearSim<V> {
     }
     fn vehicle(&self) -> Option<VehicleSample> {
         let s = self.x.as_slice();
-        let u = self.base;
-        let mut fins = [0.0; 4];
-        for (k, f) in fins.iter_mut().enumerate().take(V::FIN_NAMES.len()) {
-            *f = self.vehicle.fin(&self.x, &u, k);
-        }
+        let mut actuators = [0.0; MAX_ACTUATORS];
+        self.vehicle.actuators(&self.x, &self.base, &mut actuators);
         Some(VehicleSample {
             eta: [s[6], s[7], s[8], s[9], s[10], s[11]],
             nu: [s[0], s[1], s[2], s[3], s[4], s[5]],
-            fins,
-            n_rpm: self.vehicle.propeller(&self.x, &u),
+            actuators,
             current: [
                 self.current.speed * self.current.direction.cos(),
                 self.current.speed * self.current.direction.sin(),

@@ -25,8 +25,7 @@ fn open_loop_scene_reproduces_the_mss_trajectory() {
         let got: Vec<f64> =
             v.nu.iter()
                 .chain(&v.eta)
-                .chain(&v.fins)
-                .chain(&[v.n_rpm])
+                .chain(&v.actuators[..5])
                 .copied()
                 .collect();
         for (k, (g, w)) in got.iter().zip(&row[1..]).enumerate() {
