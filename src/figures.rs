@@ -4,6 +4,7 @@
 
 use std::path::Path;
 
+use fathom_model::Plane;
 use fathom_sim::{MemoryRecorder, PlaneSample};
 use plotters::prelude::*;
 
@@ -25,25 +26,17 @@ pub fn write(
         .as_ref()
         .map(|i| i.runs.clone())
         .unwrap_or_default();
-    for plane in ["steering", "diving"] {
-        let get = |s: &fathom_sim::Sample| {
-            if plane == "steering" {
-                s.steering
-            } else {
-                s.diving
-            }
-        };
+    for plane in Plane::ALL {
+        let get = |s: &fathom_sim::Sample| s.plane(plane);
         if !mem.samples.iter().any(|(_, s)| get(s).is_some()) {
             continue;
         }
-        let (out_label, scale, fin) = if plane == "steering" {
-            ("psi (deg)", 180.0 / std::f64::consts::PI, "delta_r (rad)")
-        } else {
-            ("z (m)", 1.0, "delta_s (rad)")
-        };
+        let (unit, scale) = plane.display_unit();
+        let out_label = format!("{} ({unit})", plane.output_name());
+        let fin = format!("{} (rad)", plane.fin_name());
         let panels: [(&str, Pick, f64); 4] = [
-            (out_label, |p| p.x[2], scale),
-            (fin, |p| p.u, 1.0),
+            (&out_label, |p| p.x[2], scale),
+            (&fin, |p| p.u, 1.0),
             ("sigma", |p| p.sigma, 1.0),
             ("e (solid), e_hat (dashed) (rad)", |p| p.e, 1.0),
         ];

@@ -89,11 +89,7 @@ fn human_bytes(n: u64) -> String {
 fn summary_line(m: &RunMetrics) -> String {
     let mut parts = vec![format!("{:<10}", m.controller)];
     for plane in Plane::ALL {
-        let p = match plane {
-            Plane::Steering => &m.steering,
-            Plane::Diving => &m.diving,
-        };
-        if let Some(p) = p {
+        if let Some(p) = m.plane(plane) {
             let (unit, scale) = plane.display_unit();
             parts.push(format!(
                 "{} RMS error {:.4} {unit}, max {:.4} {unit}, fin TV {:.3} rad, saturated {:.1} s",

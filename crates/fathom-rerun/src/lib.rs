@@ -22,6 +22,7 @@
 
 use std::path::Path;
 
+use fathom_model::Plane;
 use fathom_sim::{PlaneSample, RecordError, Recorder, RunInfo, Sample};
 use rerun::RecordingStream;
 use rerun::blueprint::{
@@ -141,20 +142,14 @@ fn backend(e: impl std::error::Error + Send + Sync + 'static) -> RecordError {
     }
 }
 
-const PLANES: [&str; 2] = ["steering", "diving"];
-
 /// Quantities per plane: entity names for x[0], x[1], x[2], and the fin.
-fn names(plane: &str) -> ([&'static str; 3], &'static str) {
-    if plane == "steering" {
-        (["v", "r", "psi"], "delta_r")
-    } else {
-        (["q", "theta", "z"], "delta_s")
-    }
+fn names(plane: Plane) -> ([&'static str; 3], &'static str) {
+    (plane.state_names(), plane.fin_name())
 }
 
 /// The entity paths of one plane and run, in the order of [`RerunRecorder::plane`], with
 /// the values per row.
-fn plane_paths(plane: &str, run: &str) -> [(String, usize); PLANE_SERIES] {
+fn plane_paths(plane: Plane, run: &str) -> [(String, usize); PLANE_SERIES] {
     let ([a, b, c], fin) = names(plane);
     [
         (format!("plots/{plane}/{a}/{run}"), 1),
@@ -354,10 +349,7 @@ impl RerunRecorder {
     /// on the `sim_time` timeline.
     fn blueprint(&self, info: &RunInfo) -> Result<(), RecordError> {
         let mut tabs: Vec<ContainerLike> = Vec::new();
-        for (plane, used) in PLANES.iter().zip([info.steering, info.diving]) {
-            if !used {
-                continue;
-            }
+        for plane in Plane::ALL.into_iter().filter(|&p| info.logs(p)) {
             let (states, fin) = names(plane);
             let quantities = [states[0], states[1], states[2], fin, "sigma", "uncertainty"];
             let views: Vec<ContainerLike> = quantities
@@ -368,7 +360,7 @@ impl RerunRecorder {
                         .into()
                 })
                 .collect();
-            tabs.push(Grid::new(views).with_name(*plane).into());
+            tabs.push(Grid::new(views).with_name(plane.name()).into());
         }
         if let Some(w) = info.world.as_ref().filter(|w| !w.sensors.is_empty()) {
             let views: Vec<ContainerLike> = w
@@ -482,8 +474,8 @@ impl Recorder for RerunRecorder {
                 colour: [r, g, b],
                 samples: 0,
             };
-            for (pi, (plane, used)) in PLANES.iter().zip([info.steering, info.diving]).enumerate() {
-                if !used {
+            for (pi, plane) in Plane::ALL.into_iter().enumerate() {
+                if !info.logs(plane) {
                     continue;
                 }
                 let (states, _) = names(plane);
@@ -559,7 +551,7 @@ impl Recorder for RerunRecorder {
         };
         let keep_aux = self.runs[i].samples.is_multiple_of(AUX_EVERY);
         self.runs[i].samples += 1;
-        for (pi, p) in [&s.steering, &s.diving].into_iter().enumerate() {
+        for (pi, p) in Plane::ALL.map(|plane| s.plane(plane)).iter().enumerate() {
             if let (Some(p), Some(base)) = (p, self.runs[i].planes[pi]) {
                 self.plane(base, i == 0, (1 - pi, keep_aux), s.t, p)?;
             }

@@ -624,6 +624,26 @@ pub struct ControllerSet {
     pub schedule: BTreeMap<String, Schedule>,
 }
 
+impl ControllerSet {
+    /// The controller of `plane`, if the set has one.
+    pub fn plane(&self, plane: Plane) -> Option<&ControllerSpec> {
+        match plane {
+            Plane::Steering => self.steering.as_ref(),
+            Plane::Diving => self.diving.as_ref(),
+        }
+    }
+}
+
+impl ReferenceSpec {
+    /// The reference of `plane`, if the scene has one.
+    pub fn plane(&self, plane: Plane) -> Option<&Reference> {
+        match plane {
+            Plane::Steering => self.steering.as_ref(),
+            Plane::Diving => self.diving.as_ref(),
+        }
+    }
+}
+
 /// A command held piecewise constant: `values[i]` from `times[i]` on (and `values[0]`
 /// before `times[0]`), sampled at each step's start time (zero-order hold, as MSS-style RK4
 /// loops do).

@@ -55,6 +55,23 @@ pub struct RunMetrics {
     pub cross_track: Option<CrossTrack>,
 }
 
+impl RunMetrics {
+    /// The metrics of `plane`, when it was controlled.
+    pub fn plane(&self, plane: fathom_model::Plane) -> Option<&PlaneMetrics> {
+        match plane {
+            fathom_model::Plane::Steering => self.steering.as_ref(),
+            fathom_model::Plane::Diving => self.diving.as_ref(),
+        }
+    }
+    /// The slot of `plane`'s metrics.
+    pub fn plane_mut(&mut self, plane: fathom_model::Plane) -> &mut Option<PlaneMetrics> {
+        match plane {
+            fathom_model::Plane::Steering => &mut self.steering,
+            fathom_model::Plane::Diving => &mut self.diving,
+        }
+    }
+}
+
 /// The cross-track error of a line-of-sight run, sampled once per control period over the
 /// whole run (m).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

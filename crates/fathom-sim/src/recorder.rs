@@ -2,6 +2,8 @@
 
 use std::io::Write;
 
+use fathom_model::Plane;
+
 /// One plane's signals at a logging instant (SI, rad).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlaneSample {
@@ -54,6 +56,23 @@ pub struct Sample {
     pub ranges: Vec<f64>,
 }
 
+impl Sample {
+    /// The signals of `plane`, when it is controlled or simulated.
+    pub fn plane(&self, plane: Plane) -> Option<PlaneSample> {
+        match plane {
+            Plane::Steering => self.steering,
+            Plane::Diving => self.diving,
+        }
+    }
+    /// The slot of `plane`'s signals.
+    pub fn plane_mut(&mut self, plane: Plane) -> &mut Option<PlaneSample> {
+        match plane {
+            Plane::Steering => &mut self.steering,
+            Plane::Diving => &mut self.diving,
+        }
+    }
+}
+
 /// What a recorder is told before the first sample.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunInfo {
@@ -79,6 +98,16 @@ pub struct RunInfo {
     pub diving: bool,
     /// `true` when the plant is a linear plane model (no 3D pose).
     pub linear: bool,
+}
+
+impl RunInfo {
+    /// Whether `plane` is logged.
+    pub fn logs(&self, plane: Plane) -> bool {
+        match plane {
+            Plane::Steering => self.steering,
+            Plane::Diving => self.diving,
+        }
+    }
 }
 
 /// A recorder failed.
@@ -191,14 +220,6 @@ impl<W: Write> CsvRecorder<W> {
     }
 }
 
-fn plane_names(plane: &str) -> [&'static str; 3] {
-    if plane == "steering" {
-        ["v", "r", "psi"]
-    } else {
-        ["q", "theta", "z"]
-    }
-}
-
 fn fmt_value(v: f64) -> String {
     if v.is_nan() {
         String::new()
@@ -213,9 +234,9 @@ impl<W: Write> Recorder for CsvRecorder<W> {
         self.diving = info.diving;
         self.vehicle = !info.linear;
         let mut cols = vec!["controller".to_owned(), "t".to_owned()];
-        for (on, plane) in [(self.steering, "steering"), (self.diving, "diving")] {
-            if on {
-                let names = plane_names(plane);
+        for plane in Plane::ALL {
+            if info.logs(plane) {
+                let names = plane.state_names();
                 for c in PLANE_COLUMNS {
                     let c = match c {
                         "x1" | "x2" | "x3" => {

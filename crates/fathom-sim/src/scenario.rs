@@ -5,6 +5,7 @@
 use std::collections::BTreeMap;
 
 use fathom_control::Plant;
+use fathom_model::PerPlane;
 use fathom_model::hull::HullProfile;
 use fathom_model::linearize::{LinearModel, linearize, trim};
 use fathom_model::vehicles::KindVisitor;
@@ -28,10 +29,8 @@ pub struct Scenario {
     /// Trim propeller speed of the nominal vehicle (rpm); for a scene with only open-loop
     /// controllers that cannot trim, the plant's `propeller_rpm`.
     pub n_trim_rpm: f64,
-    /// Nominal steering model (controllers are designed on it).
-    pub steering: Plant,
-    /// Nominal diving model.
-    pub diving: Plant,
+    /// The nominal plane models (controllers are designed on them).
+    pub nominal: PerPlane<Plant>,
     /// `false` when the scene has only open-loop controllers and the vehicle could not be
     /// trimmed at `plant.speed`: no nominal models, so no lumped uncertainty (NaN).
     pub has_nominal: bool,
@@ -374,12 +373,10 @@ impl Scenario {
             }
             _ => nominal.clone(),
         };
+        let planes = PerPlane { steering, diving };
         let truth = (!nonlinear).then(|| {
             let plane = scene.plant.plane.unwrap_or(Plane::Diving);
-            let nominal = match plane {
-                Plane::Steering => steering,
-                Plane::Diving => diving,
-            };
+            let nominal = planes[plane];
             match uncertainty {
                 Some(u) => {
                     let (t, f) = perturb_plant(&nominal, plane, &u);
@@ -394,8 +391,7 @@ impl Scenario {
             vehicle: simulated.into(),
             hull: nominal.hull(),
             n_trim_rpm: n_trim,
-            steering,
-            diving,
+            nominal: planes,
             has_nominal,
             truth,
             perturbation,

@@ -135,15 +135,11 @@ fn follows_waypoints(scene: &Scene) -> bool {
         .is_some_and(|r| matches!(r, fathom_scene::Reference::Waypoints(_)))
 }
 
-fn planes(scene: &Scene) -> Vec<&'static str> {
-    let mut p = Vec::new();
-    if scene.controllers.iter().any(|c| c.steering.is_some()) {
-        p.push("steering");
-    }
-    if scene.controllers.iter().any(|c| c.diving.is_some()) {
-        p.push("diving");
-    }
-    p
+fn planes(scene: &Scene) -> Vec<fathom_model::Plane> {
+    fathom_model::Plane::ALL
+        .into_iter()
+        .filter(|&p| scene.controllers.iter().any(|c| c.plane(p).is_some()))
+        .collect()
 }
 
 fn max_of(v: &[f64]) -> f64 {
@@ -250,12 +246,7 @@ pub fn run_one(base: &Scene, r: &SweepRun, stop: &AtomicBool) -> Result<Row, Sim
     })?;
     let mut values = vec![m.simulated_secs, m.collisions.len() as f64];
     for plane in planes(base) {
-        let pm = if plane == "steering" {
-            m.steering.as_ref()
-        } else {
-            m.diving.as_ref()
-        };
-        values.extend(plane_values(pm));
+        values.extend(plane_values(m.plane(plane)));
     }
     if follows_waypoints(base) {
         let c = m.cross_track;

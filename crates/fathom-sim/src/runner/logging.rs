@@ -11,10 +11,7 @@ use crate::world::World;
 
 /// Whether any controller set controls `plane`.
 fn plane_used(scene: &Scene, plane: Plane) -> bool {
-    scene.controllers.iter().any(|c| match plane {
-        Plane::Steering => c.steering.is_some(),
-        Plane::Diving => c.diving.is_some(),
-    })
+    scene.controllers.iter().any(|c| c.plane(plane).is_some())
 }
 
 /// The waypoint path in NED at the constant depth reference (or the initial depth); empty

@@ -133,11 +133,8 @@ impl Run {
             _ => None,
         };
         let mut loops = Vec::new();
-        for (plane, controller) in [
-            (Plane::Steering, &spec.steering),
-            (Plane::Diving, &spec.diving),
-        ] {
-            if let Some(c) = controller {
+        for plane in Plane::ALL {
+            if let Some(c) = spec.plane(plane) {
                 let x0 = plant.plane_state(plane);
                 loops.push(PlaneLoop::new(sc, set, plane, c, x0, world.as_ref())?);
             }
@@ -311,10 +308,7 @@ impl Run {
         let mut sample = self.bare_sample(t);
         for l in &self.loops {
             let s = Some(l.sample(self.plant.plane_state(l.plane)));
-            match l.plane {
-                Plane::Steering => sample.steering = s,
-                Plane::Diving => sample.diving = s,
-            }
+            *sample.plane_mut(l.plane) = s;
         }
         self.record(&sample, recorders)
     }
@@ -402,11 +396,7 @@ impl Run {
             cross_track: self.cross_track.finish(),
         };
         for l in &self.loops {
-            let m = Some(l.acc.finish(t_end));
-            match l.plane {
-                Plane::Steering => metrics.steering = m,
-                Plane::Diving => metrics.diving = m,
-            }
+            *metrics.plane_mut(l.plane) = Some(l.acc.finish(t_end));
         }
         SetOutcome {
             metrics,

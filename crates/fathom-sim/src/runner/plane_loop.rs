@@ -119,15 +119,9 @@ impl PlaneLoop {
         let scene = &sc.scene;
         let period = scene.simulation.control_period();
         let key = format!("controller[{ci}].{plane}");
-        let nominal = match plane {
-            Plane::Steering => sc.steering,
-            Plane::Diving => sc.diving,
-        };
+        let nominal = sc.nominal[plane];
         let (ctrl, surface) = super::controllers::build(&key, spec, &nominal, period)?;
-        let reference = match plane {
-            Plane::Steering => scene.reference.steering.as_ref(),
-            Plane::Diving => scene.reference.diving.as_ref(),
-        };
+        let reference = scene.reference.plane(plane);
         let omega = reference.and_then(Reference::prefilter_omega);
         let stepwise = reference.is_none_or(Reference::is_stepwise);
         let prefilter = match plane {
