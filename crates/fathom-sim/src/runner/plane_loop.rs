@@ -103,6 +103,9 @@ pub(crate) struct PlaneLoop {
     e: f64,
     /// A command set from outside for the next step (rad, before limits).
     pub command_override: Option<f64>,
+    /// The prefiltered reference the controller was given at the latest control instant,
+    /// held until the next (as the command is): what the metrics and the log pair with x.
+    x_d: Vector3<f64>,
     pub acc: PlaneAccumulator,
 }
 
@@ -158,6 +161,7 @@ impl PlaneLoop {
             u_cmd: 0.0,
             e: 0.0,
             command_override: None,
+            x_d: Vector3::new(0.0, 0.0, x0[2]),
             acc: PlaneAccumulator::new(scene.output.settle, period, limits.max, stepwise),
         })
     }
@@ -166,6 +170,7 @@ impl PlaneLoop {
     /// controller told what was applied (an override replaces the command).
     pub fn command(&mut self, t: f64, x: Vector3<f64>) {
         let (x_d, x_d_dot) = self.prefilter.reference();
+        self.x_d = x_d;
         let m = Measurement {
             t,
             x,
@@ -203,8 +208,7 @@ impl PlaneLoop {
             None => self.nominal.b.dot(&residual) / self.nominal.b.norm_squared(),
         };
         self.y_ref = self.raw_reference(t, x, around);
-        let (x_d, _) = self.prefilter.reference();
-        let sample = self.sample_with(x, x_d);
+        let sample = self.sample(x);
         self.acc.add(t, &sample);
         self.prefilter.step(self.y_ref, self.period);
     }
@@ -234,12 +238,11 @@ impl PlaneLoop {
         }
     }
 
-    /// The plane's signals for the plane state `x`, against the prefilter's current `x_d`.
+    /// The plane's signals for the plane state `x`, against the reference `x_d` of the
+    /// latest control instant (not the prefilter's state after it stepped: that is
+    /// `x_d(t + T)`).
     pub fn sample(&self, x: Vector3<f64>) -> PlaneSample {
-        self.sample_with(x, self.prefilter.reference().0)
-    }
-
-    fn sample_with(&self, x: Vector3<f64>, x_d: Vector3<f64>) -> PlaneSample {
+        let x_d = self.x_d;
         let sig = self.ctrl.signals();
         PlaneSample {
             x: [x[0], x[1], x[2]],

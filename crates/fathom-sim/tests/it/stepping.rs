@@ -167,3 +167,55 @@ fn a_scene_schedules_the_propeller_and_refuses_a_channel_a_controller_drives() {
         "{err}"
     );
 }
+
+/// `regress::x_d_logged_one_control_period_ahead`: the CSV paired `x_d(t + T)` with `x(t)`
+/// (the prefilter's state after it stepped), so a tracking error computed from the CSV was
+/// not the one in the metrics. Now the RMS of `z - z_d` and `psi - psi_d` over the CSV rows
+/// is the metrics' `rms_error` (settling window 0, logging at the control rate).
+#[test]
+fn the_tracking_error_recomputed_from_the_csv_is_the_metrics_one() {
+    let mut scene = scene_file("scenes/demo.toml");
+    scene.simulation.duration = 60.0;
+    scene.output.settle = 0.0;
+    let sc = Scenario::build(&scene).expect("scenario");
+    assert!(
+        (sc.scene.simulation.control_period() * sc.scene.output.log_rate - 1.0).abs() < 1e-12,
+        "this test logs every control instant"
+    );
+    let mut csv = fathom_sim::CsvRecorder::new(Vec::new());
+    let outcome = {
+        let mut recs: Vec<&mut dyn Recorder> = vec![&mut csv];
+        fathom_sim::run(
+            &sc,
+            &mut recs,
+            &std::sync::atomic::AtomicBool::new(false),
+            &mut |_, _| {},
+        )
+        .expect("run")
+    };
+    let text = String::from_utf8(csv.into_inner()).expect("utf8");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| {
+            l.split(',')
+                .skip(1)
+                .map(|v| v.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name) - 1;
+    for (plane, y, y_d) in [
+        (Plane::Diving, "diving_z", "diving_z_d"),
+        (Plane::Steering, "steering_psi", "steering_psi_d"),
+    ] {
+        let (i, j) = (col(y), col(y_d));
+        let sum: f64 = rows.iter().map(|r| (r[i] - r[j]).powi(2)).sum();
+        let from_csv = (sum / rows.len() as f64).sqrt();
+        let metric = outcome.metrics[0].plane(plane).expect("plane").rms_error;
+        assert!(
+            (from_csv - metric).abs() <= 1e-12 * metric.abs(),
+            "{plane}: RMS from the CSV {from_csv}, metrics {metric}"
+        );
+    }
+}
