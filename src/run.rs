@@ -23,7 +23,9 @@ use crate::output::OutputSet;
     Examples:\n  fathom run scenes/demo.toml\n  \
     fathom run scenes/paper/diving_current_40.toml -o diving.rrd --metrics diving.json\n  \
     fathom run scenes/demo.toml --duration 30 --csv demo.csv --quiet\n  \
-    fathom run scenes/paper/diving_current_40.toml --plots docs/img")]
+    fathom run scenes/paper/diving_current_40.toml --plots docs/img\n  \
+    fathom run scenes/demo.toml --spawn --realtime        (watch it live, at wall-clock pace)\n  \
+    fathom run scenes/demo.toml --connect --realtime 10   (a running viewer, ten times faster)")]
 pub struct RunArgs {
     /// The scene file (TOML); `fathom scenes` lists the shipped ones.
     scene: PathBuf,
@@ -45,6 +47,55 @@ pub struct RunArgs {
     /// Write SVG figures (output and reference, fin, sigma, e and e_hat per plane) here.
     #[arg(long)]
     plots: Option<PathBuf>,
+    /// Stream the run to a running Rerun viewer at this gRPC URL (with or without a file).
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = fathom_rerun::DEFAULT_URL, conflicts_with = "spawn")]
+    connect: Option<String>,
+    /// Start the Rerun viewer from PATH and stream the run to it.
+    #[arg(long)]
+    spawn: bool,
+    /// Pace the simulation to the wall clock: FACTOR simulated seconds per second (1 by
+    /// default; 10 runs ten times faster than real time).
+    #[arg(long, value_name = "FACTOR", num_args = 0..=1, default_missing_value = "1.0")]
+    realtime: Option<f64>,
+}
+
+impl RunArgs {
+    /// The live viewer to stream to, if any.
+    fn live(&self) -> Option<fathom_rerun::Live> {
+        match (&self.connect, self.spawn) {
+            (Some(url), _) => Some(fathom_rerun::Live::Connect(url.clone())),
+            (None, true) => Some(fathom_rerun::Live::Spawn),
+            (None, false) => None,
+        }
+    }
+}
+
+/// Holds each step back until the wall clock has caught up with `factor` times its
+/// simulated time (each controller set starts its own clock).
+struct Pace {
+    factor: f64,
+    set: usize,
+    start: Instant,
+}
+
+impl Pace {
+    fn new(factor: f64) -> Self {
+        Self {
+            factor,
+            set: 0,
+            start: Instant::now(),
+        }
+    }
+    fn wait(&mut self, set: usize, t: f64) {
+        if set != self.set {
+            self.set = set;
+            self.start = Instant::now();
+        }
+        let due = std::time::Duration::from_secs_f64(t / self.factor);
+        if let Some(ahead) = due.checked_sub(self.start.elapsed()) {
+            std::thread::sleep(ahead);
+        }
+    }
 }
 
 /// Read and validate a scene; errors point at file, line and key (exit code 2).
@@ -141,10 +192,15 @@ struct Recorders {
 
 impl Recorders {
     /// Open the recording and the CSV at their reserved temporary paths.
-    fn open(rrd: Option<&Path>, csv: Option<&Path>, plots: bool) -> Result<Self, Failure> {
-        let rerun = match rrd {
-            Some(tmp) => Some(RerunRecorder::to_file(tmp).map_err(Failure::run)?),
-            None => None,
+    fn open(
+        rrd: Option<&Path>,
+        live: Option<&fathom_rerun::Live>,
+        csv: Option<&Path>,
+        plots: bool,
+    ) -> Result<Self, Failure> {
+        let rerun = match (rrd, live) {
+            (None, None) => None,
+            (file, live) => Some(RerunRecorder::to_sinks(file, live).map_err(Failure::input)?),
         };
         let csv = match csv {
             Some(tmp) => {
@@ -212,18 +268,36 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     let rrd_tmp = reserve(&args.output, &scene.output.recording)?;
     let csv_tmp = reserve(&args.csv, &scene.output.csv)?;
     let metrics_tmp = reserve(&args.metrics, &scene.output.metrics)?;
-    let mut recorders =
-        Recorders::open(rrd_tmp.as_deref(), csv_tmp.as_deref(), args.plots.is_some())?;
+    if let Some(f) = args.realtime
+        && !(f.is_finite() && f > 0.0)
+    {
+        return Err(bad_input(format!(
+            "--realtime must be a factor > 0, got {f}"
+        )));
+    }
+    let live = args.live();
+    let mut recorders = Recorders::open(
+        rrd_tmp.as_deref(),
+        live.as_ref(),
+        csv_tmp.as_deref(),
+        args.plots.is_some(),
+    )?;
     let stop = stop_on_ctrl_c();
     let bar = progress_bar(args, &scene);
     let started = Instant::now();
-    let outcome = fathom_sim::run(
+    let mut pace = args.realtime.map(Pace::new);
+    let outcome = fathom_sim::run_paced(
         &scenario,
         &mut recorders.all(),
         &stop,
         &mut |done, total| {
             bar.set_length(total.max(1));
             bar.set_position(done);
+        },
+        &mut |set, t| {
+            if let Some(p) = pace.as_mut() {
+                p.wait(set, t);
+            }
         },
     );
     bar.finish_and_clear();

@@ -174,3 +174,40 @@ fn outputs_are_one_set_checked_before_the_run_and_never_left_half_written() {
         .collect();
     assert!(left.is_empty(), "files left behind: {left:?}");
 }
+
+#[test]
+fn live_viewing_without_a_viewer_or_with_a_bad_url_is_a_clear_error() {
+    let dir = scratch("live");
+    let empty = dir.join("bin");
+    std::fs::create_dir_all(&empty).expect("empty PATH dir");
+    let out = run(fathom()
+        .args([
+            "run",
+            "scenes/demo.toml",
+            "--duration",
+            "1",
+            "--quiet",
+            "--spawn",
+            "-o",
+        ])
+        .arg(dir.join("x.rrd"))
+        .env("PATH", &empty)
+        .current_dir(repo()));
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("pip install rerun-sdk==0.36.3"),
+        "{}",
+        stderr(&out)
+    );
+    let out = run(fathom()
+        .args(["run", "scenes/demo.toml", "--duration", "1", "--quiet"])
+        .args(["--connect", "http://nowhere", "--realtime"])
+        .current_dir(repo()));
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("not a Rerun gRPC proxy URL"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(!dir.join("x.rrd").exists());
+}

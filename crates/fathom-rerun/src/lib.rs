@@ -162,7 +162,69 @@ fn plane_paths(plane: Plane, run: &str) -> [(String, usize); PLANE_SERIES] {
     ]
 }
 
+/// A live Rerun viewer to stream to while the recording is made.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Live {
+    /// A running viewer (or `rerun --serve-grpc`) at this gRPC URL, as the Rerun SDK names
+    /// it: [`DEFAULT_URL`] by default.
+    Connect(String),
+    /// Start the viewer from `PATH` first (one already listening on the default port is
+    /// used instead), then stream to it.
+    Spawn,
+}
+
+/// The gRPC URL of a viewer on this machine's default port.
+pub const DEFAULT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
+
+/// The message for a viewer that is not installed.
+const INSTALL: &str = "no Rerun viewer on PATH: install the matching one with `pip install rerun-sdk==0.36.3` (it provides `rerun`)";
+
+#[derive(Debug, thiserror::Error)]
+enum LiveError {
+    #[error("{INSTALL}")]
+    NoViewer,
+    #[error("`{url}` is not a Rerun gRPC proxy URL (expected the form {DEFAULT_URL})")]
+    BadUrl { url: String },
+    #[error("cannot start the Rerun viewer: {0}")]
+    Spawn(String),
+}
+
+/// The gRPC sink of a live viewer.
+fn grpc_sink(live: &Live) -> Result<rerun::sink::GrpcSink, RecordError> {
+    use rerun::external::re_uri::RedapUri;
+    let url = match live {
+        Live::Connect(url) => url.clone(),
+        Live::Spawn => {
+            let info = rerun::spawn(&rerun::SpawnOptions::default()).map_err(|e| match e {
+                rerun::SpawnError::ExecutableNotFoundInPath { .. } => backend(LiveError::NoViewer),
+                other => backend(LiveError::Spawn(other.to_string())),
+            })?;
+            format!("rerun+http://127.0.0.1:{}/proxy", info.port)
+        }
+    };
+    match url.parse::<RedapUri>() {
+        Ok(RedapUri::Proxy(uri)) => Ok(rerun::sink::GrpcSink::new(uri)),
+        _ => Err(backend(LiveError::BadUrl { url })),
+    }
+}
+
 impl RerunRecorder {
+    /// Stream into the file `file` (the caller renames it into place when the run is done),
+    /// to a live viewer, or to both; the entity paths and the blueprint are the same.
+    pub fn to_sinks(file: Option<&Path>, live: Option<&Live>) -> Result<Self, RecordError> {
+        let mut sinks: Vec<Box<dyn rerun::sink::LogSink>> = Vec::new();
+        if let Some(live) = live {
+            sinks.push(Box::new(grpc_sink(live)?));
+        }
+        if let Some(path) = file {
+            sinks.push(Box::new(rerun::sink::FileSink::new(path).map_err(backend)?));
+        }
+        let rec = rerun::RecordingStreamBuilder::new("fathom")
+            .set_sinks(sinks)
+            .map_err(backend)?;
+        Self::with_stream(rec)
+    }
+
     /// Stream into the file `path` (the caller renames it into place when the run is done).
     pub fn to_file(path: &Path) -> Result<Self, RecordError> {
         let rec = rerun::RecordingStreamBuilder::new("fathom")

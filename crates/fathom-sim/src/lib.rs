@@ -53,5 +53,5 @@ pub use metrics::{PlaneMetrics, RunMetrics};
 pub use recorder::{
     CsvRecorder, MemoryRecorder, PlaneSample, RecordError, Recorder, RunInfo, Sample, VehicleSample,
 };
-pub use runner::{Run, RunOutcome, SetOutcome, run};
+pub use runner::{Run, RunOutcome, SetOutcome, run, run_paced};
 pub use scenario::Scenario;

@@ -416,6 +416,18 @@ pub fn run(
     stop: &AtomicBool,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunOutcome, SimError> {
+    run_paced(sc, recorders, stop, progress, &mut |_, _| {})
+}
+
+/// As [`run`], and `each_step(set, t)` is called after every step of controller set `set`
+/// with its simulated time `t` (s): a live run paces itself to the wall clock with it.
+pub fn run_paced(
+    sc: &Scenario,
+    recorders: &mut [&mut dyn Recorder],
+    stop: &AtomicBool,
+    progress: &mut dyn FnMut(u64, u64),
+    each_step: &mut dyn FnMut(usize, f64),
+) -> Result<RunOutcome, SimError> {
     let info = logging::run_info(sc, !recorders.is_empty())?;
     for r in recorders.iter_mut() {
         r.begin(&info)?;
@@ -439,6 +451,7 @@ pub fn run(
                 }
             }
             run.step(recorders)?;
+            each_step(ci, run.t());
         }
         progress(offset + run.step_index(), total);
         let name = run.name().to_owned();
