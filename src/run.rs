@@ -178,6 +178,12 @@ fn scene_for_run(args: &RunArgs) -> Result<(SceneSource, Scene), Failure> {
                 "--duration must be a number of seconds > 0, got {d}"
             )));
         }
+        if d < scene.simulation.step {
+            return Err(bad_input(format!(
+                "--duration {d} s is shorter than the scene's step ({} s): the run would take no step",
+                scene.simulation.step
+            )));
+        }
         scene.simulation.duration = d;
     }
     Ok((source, scene))

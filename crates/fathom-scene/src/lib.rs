@@ -15,6 +15,7 @@
 //! ```
 
 mod error;
+mod finite;
 mod locate;
 mod schema;
 mod tagged;
@@ -62,6 +63,15 @@ impl SceneSource {
         &self,
         read: impl Fn(&Path) -> std::io::Result<String>,
     ) -> Result<Scene, SceneError> {
+        if let Some((span, key)) = finite::first_non_finite(&self.text) {
+            return Err(SceneError::new(
+                &self.path,
+                &self.text,
+                Some(span),
+                Some(key),
+                "must be a finite number (nan and inf are not allowed in a scene)".into(),
+            ));
+        }
         let mut raw: Scene = toml::from_str(&self.text).map_err(|e| self.toml_error(&e))?;
         if let Some(b) = raw.world.as_mut().and_then(|w| w.seabed.as_mut())
             && let Some(csv) = b.csv.clone()
@@ -128,11 +138,12 @@ fn parse_grid(text: &str) -> Result<Vec<Vec<f64>>, (usize, usize, String)> {
         let mut col = 1;
         for field in content.split(',') {
             let v = field.trim();
-            row.push(v.parse::<f64>().map_err(|_| {
+            let depth = v.parse::<f64>().ok().filter(|d| d.is_finite());
+            row.push(depth.ok_or_else(|| {
                 (
                     i + 1,
                     col + field.len() - field.trim_start().len(),
-                    format!("expected a depth (m), got `{v}`"),
+                    format!("expected a finite depth (m), got `{v}`"),
                 )
             })?);
             col += field.len() + 1;

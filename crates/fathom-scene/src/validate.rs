@@ -22,6 +22,15 @@ pub(crate) fn validate(s: &Scene) -> Check {
     let sim = &s.simulation;
     positive("simulation.duration", sim.duration, "the duration (s)")?;
     positive("simulation.step", sim.step, "the step (s)")?;
+    if sim.step > sim.duration {
+        return Err((
+            "simulation.step".into(),
+            format!(
+                "the step ({} s) is longer than the duration ({} s): the run would take no step",
+                sim.step, sim.duration
+            ),
+        ));
+    }
     if let Some(cp) = sim.control_period {
         positive("simulation.control_period", cp, "the control period (s)")?;
         if cp < sim.step * (1.0 - 1e-9) {
