@@ -81,3 +81,27 @@ fn a_bad_shard_or_controller_is_bad_input() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
     }
 }
+
+/// `regress::sweep_and_run_disagree_on_a_controller_that_cannot_be_built`: the sweep exited 1
+/// without the line and printed the cause twice; now every command gives the same error.
+#[test]
+fn sweep_and_run_report_a_controller_that_cannot_be_designed_alike() {
+    let scene = repo().join("tests/scenes/bad/unreachable_surface.toml");
+    let dir = scratch("unreachable");
+    let run_out = run(fathom().arg("run").arg(&scene).arg("--quiet"));
+    let sweep_out = run(fathom()
+        .arg("sweep")
+        .arg(&scene)
+        .args(["--seeds", "1", "--uncertainty", "0", "--quiet", "-o"])
+        .arg(&dir));
+    for out in [&run_out, &sweep_out] {
+        assert_eq!(out.status.code(), Some(2), "{}", stderr(out));
+    }
+    assert_eq!(stderr(&run_out), stderr(&sweep_out));
+    assert_eq!(
+        stderr(&run_out).matches("not reachable").count(),
+        1,
+        "{}",
+        stderr(&run_out)
+    );
+}

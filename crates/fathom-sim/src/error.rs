@@ -37,8 +37,8 @@ pub enum SimError {
         #[source]
         source: ModelError,
     },
-    /// A controller could not be designed.
-    #[error("{key}: {source}")]
+    /// A controller could not be designed (the cause follows as the error's source).
+    #[error("the controller at `{key}` cannot be designed")]
     Control {
         /// Dotted key path of the controller.
         key: String,

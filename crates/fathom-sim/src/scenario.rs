@@ -386,7 +386,7 @@ impl Scenario {
                 None => nominal,
             }
         });
-        Ok(Self {
+        let sc = Self {
             scene: scene.clone(),
             vehicle: simulated.into(),
             hull: nominal.hull(),
@@ -396,6 +396,8 @@ impl Scenario {
             truth,
             perturbation,
             schedules: schedules::<V>(scene)?,
-        })
+        };
+        crate::runner::check_designs(&sc)?;
+        Ok(sc)
     }
 }

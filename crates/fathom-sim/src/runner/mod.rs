@@ -87,6 +87,21 @@ impl Clock {
     }
 }
 
+/// Design every controller of the scenario once, so that a design that cannot be made is
+/// an error of the scenario (naming its key), not of a run.
+pub(crate) fn check_designs(sc: &Scenario) -> Result<(), SimError> {
+    let period = sc.scene.simulation.control_period();
+    for (ci, set) in sc.scene.controllers.iter().enumerate() {
+        for plane in Plane::ALL {
+            if let Some(spec) = set.plane(plane) {
+                let key = format!("controller[{ci}].{plane}");
+                controllers::build(&key, spec, &sc.nominal[plane], period)?;
+            }
+        }
+    }
+    Ok(())
+}
+
 /// One controller set of a scenario, stepped from outside.
 ///
 /// ```
