@@ -55,6 +55,22 @@ impl HullProfile {
         }
     }
 
+    /// The sizes a hull may have (m): from a 1 mm model to a 1 km vessel; outside them the
+    /// convex hull and the contact queries are not reliable.
+    pub const SIZES_M: std::ops::RangeInclusive<f64> = 1e-3..=1e3;
+
+    /// `Err` (what is wrong) when the length or the diameter is outside [`Self::SIZES_M`].
+    pub fn check(&self) -> Result<(), String> {
+        for (what, v) in [("length", self.length()), ("diameter", self.d)] {
+            if !Self::SIZES_M.contains(&v) {
+                return Err(format!(
+                    "the hull {what} is {v:e} m; a hull must be 1 mm to 1 km (check the length and width parameters)"
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// Hull length a + b + c (m).
     pub fn length(&self) -> f64 {
         self.a + self.b + self.c

@@ -426,6 +426,36 @@ fn current(c: &CurrentSpec) -> Check {
     Ok(())
 }
 
+/// The largest size of a world object (m): beyond it parry's geometry is not reliable.
+const MAX_EXTENT: f64 = 1e5;
+/// The largest coordinate in the world (m).
+const MAX_COORDINATE: f64 = 1e6;
+/// The most seabed grid cells after subdivision.
+const MAX_CELLS: usize = 4_000_000;
+
+/// A size: finite, > 0 and at most [`MAX_EXTENT`].
+fn extent(path: &str, v: f64, what: &str) -> Check {
+    positive(path, v, what)?;
+    if v > MAX_EXTENT {
+        return Err((
+            path.to_owned(),
+            format!("{what} must be at most {MAX_EXTENT:e} m, got {v:e}"),
+        ));
+    }
+    Ok(())
+}
+
+/// A coordinate: finite and within [`MAX_COORDINATE`] of the origin.
+fn coordinate(path: &str, v: f64) -> Check {
+    if !(v.is_finite() && v.abs() <= MAX_COORDINATE) {
+        return Err((
+            path.to_owned(),
+            format!("must be a finite coordinate within {MAX_COORDINATE:e} m, got {v:e}"),
+        ));
+    }
+    Ok(())
+}
+
 fn world(w: &WorldSpec) -> Check {
     if let Some(b) = &w.seabed {
         let key = "world.seabed";
@@ -436,15 +466,13 @@ fn world(w: &WorldSpec) -> Check {
                 "give one of `depth` (flat), `depths` (a grid) or `csv` (a grid file)".into(),
             ));
         }
-        if let Some(d) = b.depth
-            && !d.is_finite()
-        {
-            return Err((format!("{key}.depth"), format!("must be finite, got {d}")));
+        if let Some(d) = b.depth {
+            coordinate(&format!("{key}.depth"), d)?;
         }
         if b.depth.is_none() {
             for (name, v) in [("dx", b.dx), ("dy", b.dy)] {
                 match v {
-                    Some(v) => positive(&format!("{key}.{name}"), v, "the grid spacing (m)")?,
+                    Some(v) => extent(&format!("{key}.{name}"), v, "the grid spacing")?,
                     None => {
                         return Err((
                             key.into(),
@@ -453,9 +481,8 @@ fn world(w: &WorldSpec) -> Check {
                     }
                 }
             }
-            if !(b.x0.is_finite() && b.y0.is_finite()) {
-                return Err((format!("{key}.x0"), "x0 and y0 must be finite".into()));
-            }
+            coordinate(&format!("{key}.x0"), b.x0)?;
+            coordinate(&format!("{key}.y0"), b.y0)?;
             if !(1..=64).contains(&b.subdivide) {
                 return Err((
                     format!("{key}.subdivide"),
@@ -464,6 +491,13 @@ fn world(w: &WorldSpec) -> Check {
             }
             if !b.depths.is_empty() {
                 grid(&format!("{key}.depths"), &b.depths)?;
+                let cells = (b.depths.len() - 1) * (b.depths[0].len() - 1) * b.subdivide.pow(2);
+                if cells > MAX_CELLS {
+                    return Err((
+                        format!("{key}.subdivide"),
+                        format!("the grid would have {cells} cells, more than {MAX_CELLS}"),
+                    ));
+                }
             }
         }
     }
@@ -481,11 +515,14 @@ fn world(w: &WorldSpec) -> Check {
         {
             return Err((format!("{key}.position"), "must be finite".into()));
         }
-        let size = |name: &str, v: f64| positive(&format!("{key}.{name}"), v, name);
+        for (k, v) in o.position.iter().enumerate() {
+            coordinate(&format!("{key}.position[{k}]"), *v)?;
+        }
+        let size = |name: &str, v: f64| extent(&format!("{key}.{name}"), v, name);
         match o.shape {
             ObstacleShape::Box { half_extents } => {
                 for v in half_extents {
-                    positive(&format!("{key}.half_extents"), v, "each half extent")?;
+                    extent(&format!("{key}.half_extents"), v, "each half extent")?;
                 }
             }
             ObstacleShape::Sphere { radius } => size("radius", radius)?,
@@ -508,10 +545,10 @@ fn world(w: &WorldSpec) -> Check {
         if !names.insert(c.name.as_str()) {
             return Err((format!("{key}.name"), format!("`{}` is used twice", c.name)));
         }
-        positive(
+        extent(
             &format!("{key}.max_range"),
             c.max_range,
-            "the maximum range (m)",
+            "the maximum range",
         )?;
         positive(&format!("{key}.rate"), c.rate, "the update rate (Hz)")?;
         if !(c.noise_std.is_finite() && c.noise_std >= 0.0) {
@@ -565,8 +602,14 @@ fn grid(key: &str, g: &[Vec<f64>]) -> Check {
             ),
         ));
     }
-    if g.iter().flatten().any(|v| !v.is_finite()) {
-        return Err((key.into(), "every depth must be finite".into()));
+    if g.iter()
+        .flatten()
+        .any(|v| !(v.is_finite() && v.abs() <= MAX_COORDINATE))
+    {
+        return Err((
+            key.into(),
+            format!("every depth must be finite and within {MAX_COORDINATE:e} m"),
+        ));
     }
     Ok(())
 }

@@ -89,6 +89,9 @@ fn scene_err(key: &str, message: impl Into<String>) -> SimError {
     }
 }
 
+/// The largest whole-number parameter (a count of strips, ...) a scene may set.
+const MAX_COUNT: f64 = 100_000.0;
+
 /// Apply `overrides` by field name to a parameter struct through its serde form.
 fn with_params<P: Serialize + DeserializeOwned>(
     defaults: &P,
@@ -104,10 +107,11 @@ fn with_params<P: Serialize + DeserializeOwned>(
         let key = format!("vehicle.params.{k}");
         match obj.get_mut(k) {
             Some(slot) if slot.is_u64() => {
-                if !(v.fract() == 0.0 && *v >= 1.0) {
+                // A count: cast from the float only inside a range a model can loop over.
+                if !(v.fract() == 0.0 && (1.0..=MAX_COUNT).contains(v)) {
                     return Err(scene_err(
                         &key,
-                        format!("expected a whole number >= 1, got {v}"),
+                        format!("expected a whole number in 1..={MAX_COUNT}, got {v}"),
                     ));
                 }
                 *slot = serde_json::json!(*v as u64);
@@ -354,6 +358,10 @@ impl Scenario {
         let physics = &scene.vehicle.physics;
         let nominal = V::build(params.clone(), physics)
             .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
+        nominal
+            .hull()
+            .check()
+            .map_err(|m| scene_err("vehicle.params", m))?;
         let models = models(&nominal, scene.plant.speed, scene.plant.model);
         let (n_trim, steering, diving, has_nominal) = match (models, scene.plant.propeller_rpm) {
             (Ok((n, s, d)), _) => (n, s, d, true),
