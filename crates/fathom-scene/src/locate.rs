@@ -5,6 +5,7 @@ use std::ops::Range;
 use toml::de::{DeTable, DeValue};
 
 /// The span of the value at `path` (`a.b[2].c`), or of the deepest table found on the way.
+/// A key given in its degree form (`fin_max_deg` for `fin_max`) is found under either name.
 pub(crate) fn find(text: &str, path: &str) -> Option<Range<usize>> {
     let doc = DeTable::parse(text).ok()?;
     let mut table = doc.get_ref();
@@ -15,7 +16,14 @@ pub(crate) fn find(text: &str, path: &str) -> Option<Range<usize>> {
             Some((n, rest)) => (n, rest.trim_end_matches(']').parse::<usize>().ok()),
             None => (*seg, None),
         };
-        let (key, value) = table.iter().find(|(k, _)| k.get_ref().as_ref() == name)?;
+        let deg = format!("{name}_deg");
+        let found = table
+            .iter()
+            .find(|(k, _)| k.get_ref().as_ref() == name)
+            .or_else(|| table.iter().find(|(k, _)| *k.get_ref().as_ref() == *deg));
+        let Some((key, value)) = found else {
+            return best;
+        };
         best = Some(key.span());
         let mut value = value;
         if let Some(ix) = index {

@@ -7,6 +7,12 @@ use crate::{
 
 type Check = Result<(), (String, String)>;
 
+/// The most integration steps a run may take (a 24 h mission at 0.01 s is 8.6e6).
+const MAX_STEPS: f64 = 1e9;
+/// The smallest tolerances of `dopri5` (relative, absolute).
+const MIN_RTOL: f64 = 1e-13;
+const MIN_ATOL: f64 = 1e-15;
+
 fn positive(path: &str, v: f64, what: &str) -> Check {
     if v.is_finite() && v > 0.0 {
         Ok(())
@@ -22,6 +28,16 @@ pub(crate) fn validate(s: &Scene) -> Check {
     let sim = &s.simulation;
     positive("simulation.duration", sim.duration, "the duration (s)")?;
     positive("simulation.step", sim.step, "the step (s)")?;
+    let steps = sim.duration / sim.step;
+    if steps > MAX_STEPS {
+        return Err((
+            "simulation.step".into(),
+            format!(
+                "the run would take {steps:.3e} steps of {:e} s, more than {MAX_STEPS:e}",
+                sim.step
+            ),
+        ));
+    }
     if sim.step > sim.duration {
         return Err((
             "simulation.step".into(),
@@ -53,8 +69,19 @@ pub(crate) fn validate(s: &Scene) -> Check {
             ));
         }
     }
-    positive("simulation.rtol", sim.rtol, "rtol")?;
-    positive("simulation.atol", sim.atol, "atol")?;
+    for (key, v, least) in [
+        ("simulation.rtol", sim.rtol, MIN_RTOL),
+        ("simulation.atol", sim.atol, MIN_ATOL),
+    ] {
+        if !(v.is_finite() && (least..1.0).contains(&v)) {
+            return Err((
+                key.into(),
+                format!(
+                    "must be in [{least:e}, 1): a smaller tolerance is below round-off and the step would never be accepted, got {v:e}"
+                ),
+            ));
+        }
+    }
     positive("plant.speed", s.plant.speed, "the trim speed (m/s)")?;
     if let Some(n) = s.plant.propeller_rpm
         && !n.is_finite()

@@ -4,6 +4,7 @@
 
 #![allow(missing_docs, reason = "tests")]
 
+mod bad_input;
 mod environment;
 mod missions;
 mod paper;
