@@ -25,6 +25,33 @@ fn positive(path: &str, v: f64, what: &str) -> Check {
 }
 
 pub(crate) fn validate(s: &Scene) -> Check {
+    simulation(s)?;
+    plant(s)?;
+    controller_sets(s)?;
+    references(s)?;
+    environment(s)?;
+    if let Some(w) = &s.world {
+        if s.plant.kind == PlantKind::Linear {
+            return Err((
+                "world".into(),
+                "a world needs the nonlinear plant (a linear plane model has no pose)".into(),
+            ));
+        }
+        world(w)?;
+    }
+    positive(
+        "output.log_rate",
+        s.output.log_rate,
+        "the logging rate (Hz)",
+    )?;
+    if !(s.output.settle.is_finite() && s.output.settle >= 0.0) {
+        return Err(("output.settle".into(), "must be >= 0 s".into()));
+    }
+    Ok(())
+}
+
+/// Duration, step, control period and tolerances.
+fn simulation(s: &Scene) -> Check {
     let sim = &s.simulation;
     positive("simulation.duration", sim.duration, "the duration (s)")?;
     positive("simulation.step", sim.step, "the step (s)")?;
@@ -82,6 +109,11 @@ pub(crate) fn validate(s: &Scene) -> Check {
             ));
         }
     }
+    Ok(())
+}
+
+/// The plant: speed, propeller, plane.
+fn plant(s: &Scene) -> Check {
     positive("plant.speed", s.plant.speed, "the trim speed (m/s)")?;
     if let Some(n) = s.plant.propeller_rpm
         && !n.is_finite()
@@ -97,6 +129,11 @@ pub(crate) fn validate(s: &Scene) -> Check {
             "a linear plant needs `plane = \"steering\"` or `\"diving\"`".into(),
         ));
     }
+    Ok(())
+}
+
+/// Every controller set: names, schedules, one controller per plane it may have.
+fn controller_sets(s: &Scene) -> Check {
     if s.controllers.is_empty() {
         return Err(("name".into(), "the scene has no [[controller]]".into()));
     }
@@ -177,6 +214,11 @@ pub(crate) fn validate(s: &Scene) -> Check {
             }
         }
     }
+    Ok(())
+}
+
+/// The references: their keys, and the planes and plants each kind is for.
+fn references(s: &Scene) -> Check {
     for (name, r) in [
         ("steering", &s.reference.steering),
         ("diving", &s.reference.diving),
@@ -227,6 +269,11 @@ pub(crate) fn validate(s: &Scene) -> Check {
             }
         }
     }
+    Ok(())
+}
+
+/// Disturbance, uncertainty and current.
+fn environment(s: &Scene) -> Check {
     let env = &s.environment;
     if let Some(d) = env.disturbance
         && !(d.amplitude.is_finite() && d.omega.is_finite())
@@ -246,23 +293,6 @@ pub(crate) fn validate(s: &Scene) -> Check {
     }
     if let Some(c) = env.current {
         current(&c)?;
-    }
-    if let Some(w) = &s.world {
-        if s.plant.kind == PlantKind::Linear {
-            return Err((
-                "world".into(),
-                "a world needs the nonlinear plant (a linear plane model has no pose)".into(),
-            ));
-        }
-        world(w)?;
-    }
-    positive(
-        "output.log_rate",
-        s.output.log_rate,
-        "the logging rate (Hz)",
-    )?;
-    if !(s.output.settle.is_finite() && s.output.settle >= 0.0) {
-        return Err(("output.settle".into(), "must be >= 0 s".into()));
     }
     Ok(())
 }
@@ -484,6 +514,13 @@ fn coordinate(path: &str, v: f64) -> Check {
 }
 
 fn world(w: &WorldSpec) -> Check {
+    seabed(w)?;
+    obstacles(w)?;
+    sensors(w)
+}
+
+/// The seabed: one of flat, inline grid or CSV grid, in range.
+fn seabed(w: &WorldSpec) -> Check {
     if let Some(b) = &w.seabed {
         let key = "world.seabed";
         let given = [b.depth.is_some(), !b.depths.is_empty(), b.csv.is_some()];
@@ -528,6 +565,11 @@ fn world(w: &WorldSpec) -> Check {
             }
         }
     }
+    Ok(())
+}
+
+/// Every obstacle: a unique name, its pose and its shape in range.
+fn obstacles(w: &WorldSpec) -> Check {
     let mut names = std::collections::BTreeSet::new();
     for (i, o) in w.obstacles.iter().enumerate() {
         let key = format!("world.obstacle[{i}]");
@@ -566,6 +608,11 @@ fn world(w: &WorldSpec) -> Check {
             }
         }
     }
+    Ok(())
+}
+
+/// Every sensor: a unique name, range, rate, noise and mounting.
+fn sensors(w: &WorldSpec) -> Check {
     let mut names = std::collections::BTreeSet::new();
     for (i, c) in w.sensors.iter().enumerate() {
         let key = format!("world.sensor[{i}]");
