@@ -19,6 +19,26 @@
 //! - `events/<controller>`: text log of events (a run that stopped early and why).
 //!
 //! This is the only library crate that names rerun; f64 becomes f32 here.
+//!
+//! ```
+//! use std::sync::atomic::AtomicBool;
+//! use fathom_rerun::RerunRecorder;
+//! use fathom_sim::{Recorder, Scenario};
+//! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/paper/steering_nominal.toml");
+//! let mut scene =
+//!     fathom_scene::SceneSource::new(path, std::fs::read_to_string(path)?).parse()?;
+//! scene.simulation.duration = 20.0;
+//! let sc = Scenario::build(&scene)?;
+//! let (mut rec, storage) = RerunRecorder::memory()?;
+//! {
+//!     let mut recs: Vec<&mut dyn Recorder> = vec![&mut rec];
+//!     fathom_sim::run(&sc, &mut recs, &AtomicBool::new(false), &mut |_, _| {})?;
+//! }
+//! drop(rec); // flushes the stream
+//! let rrd = storage.drain_as_bytes()?;
+//! assert!(rrd.starts_with(b"RRF"), "an .rrd stream");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 use std::path::Path;
 
