@@ -96,6 +96,42 @@ fn fmt(v: f64) -> String {
     }
 }
 
+/// What a shard was run with, written as its first line (`# fathom-shard {json}`) so that
+/// `fathom merge` refuses shards of another scene, other settings, another fathom or a file
+/// that was cut short.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Provenance {
+    fathom: String,
+    /// FNV-1a 64 of the scene file's bytes, hex.
+    scene: String,
+    /// The sweep settings, as given to `fathom sweep`.
+    settings: serde_json::Value,
+    shard: (usize, usize),
+    rows: usize,
+}
+
+const PROVENANCE_PREFIX: &str = "# fathom-shard ";
+
+/// FNV-1a, 64 bit: a fingerprint of the scene text (not a security hash).
+fn fingerprint(bytes: &[u8]) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+impl Provenance {
+    /// Every field but the shard index and the row count, which differ between shards.
+    fn same_sweep(&self, other: &Provenance) -> bool {
+        self.fathom == other.fathom
+            && self.scene == other.scene
+            && self.settings == other.settings
+            && self.shard.1 == other.shard.1
+    }
+}
+
 /// The results table as CSV text.
 fn results_csv(columns: &[String], rows: &[Row]) -> anyhow::Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
@@ -121,7 +157,9 @@ fn results_csv(columns: &[String], rows: &[Row]) -> anyhow::Result<Vec<u8>> {
 
 /// Read a results table back: its metric columns and rows.
 fn read_results(path: &Path) -> Result<(Vec<String>, Vec<Row>), Failure> {
-    let mut r = csv::Reader::from_path(path)
+    let mut r = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_path(path)
         .map_err(|e| bad_input(format!("cannot read {}: {e}", path.display())))?;
     let header: Vec<String> = r
         .headers()
@@ -420,8 +458,26 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     match shard {
         Some(s) if s.count > 1 => {
             let path = dir.join(format!("results.shard-{}-of-{}.csv", s.index, s.count));
-            write_atomic(&path, &results_csv(&columns, &rows).map_err(Failure::run)?)
-                .map_err(Failure::run)?;
+            let provenance = Provenance {
+                fathom: env!("CARGO_PKG_VERSION").to_owned(),
+                scene: fingerprint(source.text.as_bytes()),
+                settings: serde_json::json!({
+                    "seeds": args.seeds,
+                    "first_seed": args.first_seed,
+                    "uncertainty": args.uncertainty,
+                    "controllers": plan.controllers,
+                    "duration": scene.simulation.duration,
+                }),
+                shard: (s.index, s.count),
+                rows: rows.len(),
+            };
+            let mut bytes = format!(
+                "{PROVENANCE_PREFIX}{}\n",
+                serde_json::to_string(&provenance).map_err(Failure::run)?
+            )
+            .into_bytes();
+            bytes.extend(results_csv(&columns, &rows).map_err(Failure::run)?);
+            write_atomic(&path, &bytes).map_err(Failure::run)?;
             if !args.quiet {
                 println!(
                     "{}: shard {}/{}: {} runs in {wall:.1} s ({failed} stopped early); wrote {}",
@@ -449,12 +505,64 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// The provenance line of a shard file, checked against its rows.
+fn provenance(path: &Path, rows: usize) -> Result<Provenance, Failure> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| bad_input(format!("cannot read {}: {e}", path.display())))?;
+    let first = text.lines().next().unwrap_or("");
+    let p: Provenance = first
+        .strip_prefix(PROVENANCE_PREFIX)
+        .and_then(|j| serde_json::from_str(j).ok())
+        .ok_or_else(|| {
+            bad_input(format!(
+                "{}:1: not a shard of `fathom sweep --shard` (no `{PROVENANCE_PREFIX}` line)",
+                path.display()
+            ))
+        })?;
+    if p.rows != rows {
+        return Err(bad_input(format!(
+            "{}: the shard says it holds {} runs but {rows} are there: the file was cut short",
+            path.display(),
+            p.rows
+        )));
+    }
+    Ok(p)
+}
+
+/// Refuse shards that were not run together, and a shard count that is not complete.
+fn same_sweep(args: &MergeArgs, all: &[Provenance]) -> Result<(), Failure> {
+    for (p, path) in all.iter().zip(&args.shards).skip(1) {
+        if !p.same_sweep(&all[0]) {
+            return Err(bad_input(format!(
+                "{}: it was run with other settings, another scene or another fathom than {} \
+                 ({:?} vs {:?})",
+                path.display(),
+                args.shards[0].display(),
+                p,
+                all[0]
+            )));
+        }
+    }
+    let count = all.first().map_or(0, |p| p.shard.1);
+    let mut seen: Vec<usize> = all.iter().map(|p| p.shard.0).collect();
+    seen.sort_unstable();
+    seen.dedup();
+    if seen.len() != all.len() || seen != (0..count).collect::<Vec<_>>() {
+        return Err(bad_input(format!(
+            "the shards given are {seen:?} of {count}: each of 0..{count} is needed once"
+        )));
+    }
+    Ok(())
+}
+
 /// Run `fathom merge`.
 pub fn merge(args: &MergeArgs) -> Result<(), Failure> {
     let mut columns: Option<Vec<String>> = None;
     let mut shards = Vec::new();
+    let mut provenances = Vec::new();
     for p in &args.shards {
         let (cols, rows) = read_results(p)?;
+        provenances.push(provenance(p, rows.len())?);
         match &columns {
             Some(c) if *c != cols => {
                 return Err(bad_input(format!(
@@ -467,6 +575,7 @@ pub fn merge(args: &MergeArgs) -> Result<(), Failure> {
         }
         shards.push(rows);
     }
+    same_sweep(args, &provenances)?;
     let columns = columns.unwrap_or_default();
     let rows = sweep::merge(shards).map_err(|e| bad_input(e.to_string()))?;
     let (dir, plots) = write_all(&args.output, &columns, &rows)

@@ -61,10 +61,44 @@ fn shards_merge_into_the_files_of_the_whole_sweep() {
         .arg(parts.join("results.shard-2-of-3.csv")));
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        stderr(&out).contains("run 1 is missing"),
+        stderr(&out).contains("[0, 2] of 3: each of 0..3 is needed once"),
         "{}",
         stderr(&out)
     );
+    assert!(!dir.join("bad").exists(), "nothing written");
+}
+
+/// `regress::merge_accepted_shards_of_another_sweep_or_cut_short`: each shard now carries
+/// what it was run with (scene fingerprint, settings, shard, fathom version, row count).
+#[test]
+fn merge_refuses_shards_of_other_settings_and_a_shard_cut_short() {
+    let dir = scratch("merge-bad");
+    let a = dir.join("a");
+    let b = dir.join("b");
+    sweep(&a, &["--shard", "0/2"]);
+    sweep(&a, &["--shard", "1/2"]);
+    sweep(&b, &["--shard", "1/2", "--first-seed", "7"]);
+    let merge = |files: &[std::path::PathBuf]| {
+        run(fathom()
+            .args(["merge", "-o"])
+            .arg(dir.join("out"))
+            .args(files))
+    };
+    let out = merge(&[
+        a.join("results.shard-0-of-2.csv"),
+        b.join("results.shard-1-of-2.csv"),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("other settings"), "{}", stderr(&out));
+    // Cut the last row off a shard.
+    let cut = a.join("results.shard-1-of-2.csv");
+    let text = std::fs::read_to_string(&cut).expect("shard");
+    let keep = text.trim_end().rfind('\n').expect("rows");
+    std::fs::write(&cut, &text[..keep + 1]).expect("write");
+    let out = merge(&[a.join("results.shard-0-of-2.csv"), cut.clone()]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("cut short"), "{}", stderr(&out));
+    assert!(!dir.join("out").exists(), "nothing written");
 }
 
 #[test]
