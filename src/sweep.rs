@@ -132,6 +132,19 @@ impl Provenance {
     }
 }
 
+/// A shard's results: its provenance line, then the results table.
+fn write_shard(
+    path: &Path,
+    provenance: &Provenance,
+    columns: &[String],
+    rows: &[Row],
+) -> anyhow::Result<()> {
+    let line = serde_json::to_string(provenance)?;
+    let mut bytes = format!("{PROVENANCE_PREFIX}{line}\n").into_bytes();
+    bytes.extend(results_csv(columns, rows)?);
+    write_atomic(path, &bytes)
+}
+
 /// The results table as CSV text.
 fn results_csv(columns: &[String], rows: &[Row]) -> anyhow::Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
@@ -366,15 +379,11 @@ fn write_all(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<(Pa
     Ok((dir.to_path_buf(), plots))
 }
 
-/// Run `fathom sweep`.
-pub fn run(args: &SweepArgs) -> Result<(), Failure> {
-    let (source, mut scene) = load_scene(&args.scene)?;
-    if let Some(d) = args.duration {
-        if !(d.is_finite() && d > 0.0) {
-            return Err(bad_input(format!("--duration must be > 0 s, got {d}")));
-        }
-        scene.simulation.duration = d;
-    }
+/// The sweep's plan and shard from the arguments, each checked (bad input: exit 2).
+fn plan_of(
+    args: &SweepArgs,
+    scene: &fathom_scene::Scene,
+) -> Result<(SweepPlan, Option<Shard>), Failure> {
     if args.seeds == 0 {
         return Err(bad_input("--seeds must be at least 1"));
     }
@@ -415,6 +424,19 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         seeds: args.seeds,
         first_seed: args.first_seed,
     };
+    Ok((plan, shard))
+}
+
+/// Run `fathom sweep`.
+pub fn run(args: &SweepArgs) -> Result<(), Failure> {
+    let (source, mut scene) = load_scene(&args.scene)?;
+    if let Some(d) = args.duration {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(bad_input(format!("--duration must be > 0 s, got {d}")));
+        }
+        scene.simulation.duration = d;
+    }
+    let (plan, shard) = plan_of(args, &scene)?;
     let runs = plan.shard(shard.unwrap_or(Shard::ALL));
     let dir = args
         .output
@@ -458,26 +480,21 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     match shard {
         Some(s) if s.count > 1 => {
             let path = dir.join(format!("results.shard-{}-of-{}.csv", s.index, s.count));
+            let settings = serde_json::json!({
+                "seeds": args.seeds,
+                "first_seed": args.first_seed,
+                "uncertainty": args.uncertainty,
+                "controllers": plan.controllers,
+                "duration": scene.simulation.duration,
+            });
             let provenance = Provenance {
                 fathom: env!("CARGO_PKG_VERSION").to_owned(),
                 scene: fingerprint(source.text.as_bytes()),
-                settings: serde_json::json!({
-                    "seeds": args.seeds,
-                    "first_seed": args.first_seed,
-                    "uncertainty": args.uncertainty,
-                    "controllers": plan.controllers,
-                    "duration": scene.simulation.duration,
-                }),
+                settings,
                 shard: (s.index, s.count),
                 rows: rows.len(),
             };
-            let mut bytes = format!(
-                "{PROVENANCE_PREFIX}{}\n",
-                serde_json::to_string(&provenance).map_err(Failure::run)?
-            )
-            .into_bytes();
-            bytes.extend(results_csv(&columns, &rows).map_err(Failure::run)?);
-            write_atomic(&path, &bytes).map_err(Failure::run)?;
+            write_shard(&path, &provenance, &columns, &rows).map_err(Failure::run)?;
             if !args.quiet {
                 println!(
                     "{}: shard {}/{}: {} runs in {wall:.1} s ({failed} stopped early); wrote {}",

@@ -47,14 +47,6 @@ impl Plane {
         }
     }
 
-    /// SI units of the plane state components.
-    pub fn state_units(self) -> [&'static str; 3] {
-        match self {
-            Plane::Steering => ["m/s", "rad/s", "rad"],
-            Plane::Diving => ["rad/s", "rad", "m"],
-        }
-    }
-
     /// Index of the output (psi or z) in the plane state.
     pub const OUTPUT: usize = 2;
 
@@ -114,31 +106,6 @@ pub struct PerPlane<T> {
     pub steering: T,
     /// Diving.
     pub diving: T,
-}
-
-impl<T> PerPlane<T> {
-    /// From a function of the plane.
-    pub fn from_fn(mut f: impl FnMut(Plane) -> T) -> Self {
-        Self {
-            steering: f(Plane::Steering),
-            diving: f(Plane::Diving),
-        }
-    }
-    /// Each value mapped.
-    pub fn map<U>(self, mut f: impl FnMut(Plane, T) -> U) -> PerPlane<U> {
-        PerPlane {
-            steering: f(Plane::Steering, self.steering),
-            diving: f(Plane::Diving, self.diving),
-        }
-    }
-    /// `(plane, &value)`, steering first.
-    pub fn iter(&self) -> impl Iterator<Item = (Plane, &T)> {
-        [
-            (Plane::Steering, &self.steering),
-            (Plane::Diving, &self.diving),
-        ]
-        .into_iter()
-    }
 }
 
 impl<T> Index<Plane> for PerPlane<T> {

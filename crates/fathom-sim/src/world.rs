@@ -363,28 +363,22 @@ impl Builder {
         Ok(())
     }
 
-    /// Obstacle `i` at its pose.
-    fn obstacle(&mut self, i: usize, o: &ObstacleSpec) -> Result<(), SimError> {
+    /// An obstacle at its pose.
+    fn obstacle(&mut self, o: &ObstacleSpec) {
         let [roll, pitch, yaw] = o.attitude_deg.map(f64::to_radians);
         let [x, y, z] = o.position;
         let pose = ned_pose(&[x, y, z, roll, pitch, yaw]);
-        let (shape, local, mesh) = obstacle_shape(i, o, &pose)?;
+        let (shape, local, mesh) = obstacle_shape(o, &pose);
         let at = pose * local;
         let bound = Bound::Box(shape.compute_aabb(&at));
         self.geometry.meshes.push((o.name.clone(), mesh));
         self.add(&o.name, shape, at, bound);
-        Ok(())
     }
 }
 
 /// An obstacle's parry shape, its pose in the obstacle frame, and its drawn mesh.
-fn obstacle_shape(
-    i: usize,
-    o: &ObstacleSpec,
-    pose: &Pose,
-) -> Result<(SharedShape, Pose, Mesh), SimError> {
-    let _ = i;
-    Ok(match o.shape {
+fn obstacle_shape(o: &ObstacleSpec, pose: &Pose) -> (SharedShape, Pose, Mesh) {
+    match o.shape {
         ObstacleShape::Box { half_extents: h } => {
             let s = Cuboid::new(Vector::new(h[0], h[1], h[2]));
             let (v, t) = s.to_trimesh();
@@ -417,7 +411,7 @@ fn obstacle_shape(
             let (v, t) = s.to_trimesh(16, 16);
             (SharedShape::new(s), Pose::IDENTITY, mesh_of(&v, &t, pose))
         }
-    })
+    }
 }
 
 /// A sensor's rays and what is drawn of it.
@@ -449,8 +443,8 @@ impl World {
         if let Some(seabed) = &spec.seabed {
             b.seabed(seabed)?;
         }
-        for (i, o) in spec.obstacles.iter().enumerate() {
-            b.obstacle(i, o)?;
+        for o in &spec.obstacles {
+            b.obstacle(o);
         }
         let Builder {
             mut bodies,

@@ -296,7 +296,13 @@ impl Run {
             l.command(t, self.plant.plane_state(l.plane));
         }
         let fins = self.fins();
-        let vehicle = self.plant.vehicle();
+        // The pose, only for guidance that follows it (building it is not free).
+        let vehicle = self
+            .loops
+            .iter()
+            .any(PlaneLoop::follows_vehicle)
+            .then(|| self.plant.vehicle())
+            .flatten();
         for l in self.loops.iter_mut() {
             let x = self.plant.plane_state(l.plane);
             let rate = match self.plant.plane_rate(l.plane, fins, t) {

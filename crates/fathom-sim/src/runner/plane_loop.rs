@@ -90,7 +90,9 @@ pub(crate) struct PlaneLoop {
     pub plane: Plane,
     ctrl: Box<dyn Controller>,
     limits: FinLimits,
-    nominal: Plant,
+    /// The nominal plane model; none when the scene needs no model (open-loop only, and the
+    /// vehicle does not trim): the lumped uncertainty is then NaN.
+    nominal: Option<Plant>,
     surface: Option<RowVector3<f64>>,
     prefilter: Prefilter,
     guidance: Guidance,
@@ -122,8 +124,8 @@ impl PlaneLoop {
         let scene = &sc.scene;
         let period = scene.simulation.control_period();
         let key = format!("controller[{ci}].{plane}");
-        let nominal = sc.nominal[plane];
-        let (ctrl, surface) = super::controllers::build(&key, spec, &nominal, period)?;
+        let (ctrl, surface) = super::controllers::build(&key, spec, &sc.nominal[plane], period)?;
+        let nominal = sc.has_nominal.then_some(sc.nominal[plane]);
         let reference = scene.reference.plane(plane);
         let omega = reference.and_then(Reference::prefilter_omega);
         let stepwise = reference.is_none_or(Reference::is_stepwise);
@@ -131,7 +133,7 @@ impl PlaneLoop {
             Plane::Steering => Prefilter::Steering(SteeringPrefilter::new(
                 omega.unwrap_or(OMEGA_STEERING),
                 x0[2],
-                nominal,
+                sc.nominal[plane],
             )),
             Plane::Diving => Prefilter::Diving(DivingPrefilter::new(
                 omega.unwrap_or(OMEGA_DIVING),
@@ -201,16 +203,26 @@ impl PlaneLoop {
         rate: Option<Vector3<f64>>,
         around: Surroundings,
     ) {
-        let residual = rate.map_or_else(Vector3::zeros, |r| r - self.nominal.xdot(&x, self.u));
-        // Projected through S (or onto b for controllers without a surface).
-        self.e = match self.surface {
-            Some(s) => (s * residual)[0] / (s * self.nominal.b)[0],
-            None => self.nominal.b.dot(&residual) / self.nominal.b.norm_squared(),
+        self.e = match self.nominal {
+            Some(nominal) => {
+                let residual = rate.map_or_else(Vector3::zeros, |r| r - nominal.xdot(&x, self.u));
+                // Projected through S (or onto b for controllers without a surface).
+                match self.surface {
+                    Some(s) => (s * residual)[0] / (s * nominal.b)[0],
+                    None => nominal.b.dot(&residual) / nominal.b.norm_squared(),
+                }
+            }
+            None => f64::NAN,
         };
         self.y_ref = self.raw_reference(t, x, around);
         let sample = self.sample(x);
         self.acc.add(t, &sample);
         self.prefilter.step(self.y_ref, self.period);
+    }
+
+    /// Whether the raw reference follows the vehicle's pose (waypoints, altitude).
+    pub fn follows_vehicle(&self) -> bool {
+        !matches!(self.guidance, Guidance::Time(_))
     }
 
     fn raw_reference(&mut self, t: f64, x: Vector3<f64>, around: Surroundings) -> f64 {
