@@ -8,7 +8,7 @@ use fathom_model::Plane;
 use fathom_sim::{MemoryRecorder, PlaneSample};
 use plotters::prelude::*;
 
-use crate::output::OutputSet;
+use fathom::output::OutputSet;
 
 type Pick = fn(&PlaneSample) -> f64;
 /// `(t, value)` points of one line.

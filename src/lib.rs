@@ -6,6 +6,8 @@
 //! - [`control`]: LQR, sliding surfaces, UDE-SMC, SMC, PID and prefilters;
 //! - [`scene`]: scene files parsed into typed values, errors with file and line;
 //! - [`sim`]: the steppable closed-loop [`sim::Run`], the world, metrics, sweeps, recorders;
+//! - [`output`]: files written as one set under temporary names and committed together,
+//!   so a failed or interrupted writer never leaves a half-written file in place;
 //! - [`rerun`] (feature `rerun`, on by default and for the `fathom` binary): Rerun
 //!   recordings. Without it, using fathom as a library does not build the Rerun SDK.
 //!
@@ -23,3 +25,5 @@ pub use fathom_model as model;
 pub use fathom_rerun as rerun;
 pub use fathom_scene as scene;
 pub use fathom_sim as sim;
+
+pub mod output;

@@ -7,7 +7,6 @@ mod eval;
 mod failure;
 mod figures;
 mod linearize;
-mod output;
 mod run;
 mod sweep;
 mod validate;

@@ -12,7 +12,7 @@ use fathom_scene::{Scene, SceneSource};
 use fathom_sim::{CsvRecorder, Recorder, RunMetrics, Scenario, SimError};
 
 use crate::failure::{Failure, bad_input};
-use crate::output::OutputSet;
+use fathom::output::OutputSet;
 
 /// Run a scene file: simulate, record, and summarise.
 #[derive(Debug, Args)]
@@ -120,12 +120,9 @@ pub fn build(source: &SceneSource, scene: &Scene) -> Result<Scenario, Failure> {
 }
 
 fn sim_to_failure(source: &SceneSource, e: SimError) -> Failure {
-    match e {
-        SimError::Scene { key, message } => Failure::input(source.error_at(&key, message)),
-        SimError::Control { key, source: err } => {
-            Failure::input(source.error_at(&key, err.to_string()))
-        }
-        other => Failure::run(other),
+    match e.locate_in(source) {
+        Ok(scene_error) => Failure::input(scene_error),
+        Err(other) => Failure::run(other),
     }
 }
 
@@ -179,18 +176,9 @@ fn summary_line(m: &RunMetrics) -> String {
 fn scene_for_run(args: &RunArgs) -> Result<(SceneSource, Scene), Failure> {
     let (source, mut scene) = load_scene(&args.scene)?;
     if let Some(d) = args.duration {
-        if !(d.is_finite() && d > 0.0) {
-            return Err(bad_input(format!(
-                "--duration must be a number of seconds > 0, got {d}"
-            )));
-        }
-        if d < scene.simulation.step {
-            return Err(bad_input(format!(
-                "--duration {d} s is shorter than the scene's step ({} s): the run would take no step",
-                scene.simulation.step
-            )));
-        }
-        scene.simulation.duration = d;
+        scene
+            .set_duration(d)
+            .map_err(|e| bad_input(format!("--duration: {e}")))?;
     }
     Ok((source, scene))
 }
@@ -319,13 +307,9 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     let outcome = outcome.map_err(|e| sim_to_failure(&source, e))?;
     let complete = outcome.failures.is_empty();
     if let Some(tmp) = &metrics_tmp {
-        let json = serde_json::json!({
-            "scene": scene.name,
-            "complete": complete,
-            "perturbation": scenario.perturbation,
-            "runs": outcome.metrics,
-        });
-        let text = serde_json::to_string_pretty(&json).map_err(Failure::run)? + "\n";
+        let text = serde_json::to_string_pretty(&outcome.document(&scenario))
+            .map_err(Failure::run)?
+            + "\n";
         std::fs::write(tmp, text)
             .map_err(|e| Failure::run(anyhow::anyhow!("cannot write {}: {e}", tmp.display())))?;
     }

@@ -12,8 +12,8 @@ use fathom_sim::sweep::{self, Row, Shard, SummaryRow, SweepPlan, SweepRun};
 use plotters::prelude::*;
 
 use crate::failure::{Failure, bad_input};
-use crate::output::{OutputSet, write_atomic};
 use crate::run::load_scene;
+use fathom::output::{OutputSet, write_atomic};
 
 /// Run a scene many times: every controller set x uncertainty level x seed, in parallel.
 ///
@@ -431,10 +431,9 @@ fn plan_of(
 pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let (source, mut scene) = load_scene(&args.scene)?;
     if let Some(d) = args.duration {
-        if !(d.is_finite() && d > 0.0) {
-            return Err(bad_input(format!("--duration must be > 0 s, got {d}")));
-        }
-        scene.simulation.duration = d;
+        scene
+            .set_duration(d)
+            .map_err(|e| bad_input(format!("--duration: {e}")))?;
     }
     let (plan, shard) = plan_of(args, &scene)?;
     let runs = plan.shard(shard.unwrap_or(Shard::ALL));

@@ -16,8 +16,8 @@ use fathom_model::{AnyVehicle, BuiltIn};
 use serde_json::json;
 
 use crate::failure::{Failure, bad_input};
-use crate::output::OutputSet;
 use crate::vehicle::VehicleKind;
+use fathom::output::OutputSet;
 
 /// Compare the nonlinear vehicle with its linear models over standard manoeuvres.
 #[derive(Debug, Args)]

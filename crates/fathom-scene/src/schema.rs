@@ -38,6 +38,45 @@ pub struct Scene {
     pub world: Option<WorldSpec>,
 }
 
+impl Scene {
+    /// Simulate `secs` instead of the scene's duration (a command line's `--duration`, the
+    /// Python package's `duration=`); refused when not a number of seconds > 0, or shorter
+    /// than one step (the run would take none).
+    pub fn set_duration(&mut self, secs: f64) -> Result<(), String> {
+        if !(secs.is_finite() && secs > 0.0) {
+            return Err(format!(
+                "the duration must be a number of seconds > 0, got {secs}"
+            ));
+        }
+        if secs < self.simulation.step {
+            return Err(format!(
+                "the duration {secs} s is shorter than the scene's step ({} s): the run would take no step",
+                self.simulation.step
+            ));
+        }
+        self.simulation.duration = secs;
+        Ok(())
+    }
+
+    /// Give the scene's random draws this seed: the parametric uncertainty's (when the scene
+    /// has one) and a Gauss-Markov current's. A scene without either is unchanged, and
+    /// `false` says so.
+    pub fn reseed(&mut self, seed: u64) -> bool {
+        let mut drawn = false;
+        if let Some(u) = self.environment.uncertainty.as_mut() {
+            u.seed = seed;
+            drawn = true;
+        }
+        if let Some(CurrentVariation::GaussMarkov { seed: s, .. }) =
+            self.environment.current.as_mut().map(|c| &mut c.variation)
+        {
+            *s = seed;
+            drawn = true;
+        }
+        drawn
+    }
+}
+
 pub use fathom_model::{Physics, VehicleKind};
 
 /// The vehicle: model, parameter overrides, initial state.

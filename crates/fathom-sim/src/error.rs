@@ -73,3 +73,18 @@ pub enum SimError {
         t_secs: f64,
     },
 }
+
+impl SimError {
+    /// An error about a scene key as the scene file's error (file, line, key), for every
+    /// caller alike (the CLI's commands, the Python package); any other error back as it is.
+    pub fn locate_in(
+        self,
+        source: &fathom_scene::SceneSource,
+    ) -> Result<fathom_scene::SceneError, Self> {
+        match self {
+            SimError::Scene { key, message } => Ok(source.error_at(&key, message)),
+            SimError::Control { key, source: err } => Ok(source.error_at(&key, err.to_string())),
+            other => Err(other),
+        }
+    }
+}

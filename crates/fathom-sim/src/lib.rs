@@ -51,7 +51,8 @@ pub mod world;
 pub use error::SimError;
 pub use metrics::{PlaneMetrics, RunMetrics};
 pub use recorder::{
-    CsvRecorder, MemoryRecorder, PlaneSample, RecordError, Recorder, RunInfo, Sample, VehicleSample,
+    Columns, CsvRecorder, MemoryRecorder, PlaneSample, RecordError, Recorder, RunInfo, Sample,
+    SignalRecorder, VehicleSample,
 };
-pub use runner::{Run, RunOutcome, SetOutcome, run, run_paced};
+pub use runner::{Run, RunOutcome, SetOutcome, run, run_info, run_paced};
 pub use scenario::Scenario;

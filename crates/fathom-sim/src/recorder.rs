@@ -186,12 +186,14 @@ const PLANE_COLUMNS: [&str; 12] = [
     "x1", "x2", "x3", "x1_d", "x2_d", "x3_d", "y_ref", "u_cmd", "u", "sigma", "e", "e_hat",
 ];
 
-/// CSV of the logged signals: one row per sample, a `controller` column, then per plane
-/// `<plane>_<state>` ..., the vehicle's pose, and the range of each sensor ray
-/// (`range_<sensor>` or `range_<sensor>_<beam>`). Angles in rad, SI units; empty where a
-/// value does not exist (no sigma for PID).
-pub struct CsvRecorder<W: Write> {
-    out: W,
+/// The signal columns of a run's samples: their names and each sample's values in that
+/// order (NaN where a value does not exist, such as sigma under PID). One layout for every
+/// recorder of columns (the CSV, the Python package's arrays): per plane
+/// `<plane>_<state>` ..., the vehicle's pose, actuators and current, and the range of
+/// each sensor ray (`range_<sensor>` or `range_<sensor>_<beam>`).
+#[derive(Debug, Clone, Default)]
+pub struct Columns {
+    names: Vec<String>,
     steering: bool,
     diving: bool,
     vehicle: bool,
@@ -199,16 +201,146 @@ pub struct CsvRecorder<W: Write> {
     rays: usize,
 }
 
+impl Columns {
+    /// The layout of a run described by `info`.
+    pub fn new(info: &RunInfo) -> Self {
+        let mut names = vec!["t".to_owned()];
+        for plane in Plane::ALL {
+            if info.logs(plane) {
+                let state = plane.state_names();
+                for c in PLANE_COLUMNS {
+                    let c = match c.as_bytes() {
+                        [b'x', i @ b'1'..=b'3'] => state[usize::from(i - b'1')].to_owned(),
+                        [b'x', i @ b'1'..=b'3', b'_', b'd'] => {
+                            format!("{}_d", state[usize::from(i - b'1')])
+                        }
+                        _ => c.to_owned(),
+                    };
+                    names.push(format!("{plane}_{c}"));
+                }
+            }
+        }
+        let vehicle = !info.linear;
+        if vehicle {
+            let pose = [
+                "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
+            ];
+            let current = ["current_n", "current_e", "current_d"];
+            for c in pose.iter().chain(info.actuators).chain(&current) {
+                names.push(format!("vehicle_{c}"));
+            }
+        }
+        let mut rays = 0;
+        for sensor in info.world.iter().flat_map(|w| &w.sensors) {
+            for k in 0..sensor.directions.len() {
+                names.push(if sensor.directions.len() == 1 {
+                    format!("range_{}", sensor.name)
+                } else {
+                    format!("range_{}_{k}", sensor.name)
+                });
+                rays += 1;
+            }
+        }
+        Self {
+            names,
+            steering: info.steering,
+            diving: info.diving,
+            vehicle,
+            actuators: info.actuators.len(),
+            rays,
+        }
+    }
+
+    /// The column names, `t` first.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The values of sample `s`, one per [`Columns::names`], into `out` (cleared first).
+    pub fn values(&self, s: &Sample, out: &mut Vec<f64>) {
+        out.clear();
+        out.push(s.t);
+        for (on, p) in [(self.steering, &s.steering), (self.diving, &s.diving)] {
+            if on {
+                match p {
+                    Some(p) => {
+                        out.extend(p.x.iter().chain(&p.x_d));
+                        out.extend([p.y_ref, p.u_cmd, p.u, p.sigma, p.e, p.e_hat]);
+                    }
+                    None => out.extend([f64::NAN; PLANE_COLUMNS.len()]),
+                }
+            }
+        }
+        if self.vehicle {
+            match &s.vehicle {
+                Some(v) => {
+                    out.extend(v.eta.iter().chain(&v.nu));
+                    out.extend(&v.actuators[..self.actuators]);
+                    out.extend(v.current);
+                }
+                None => out.extend(std::iter::repeat_n(f64::NAN, 15 + self.actuators)),
+            }
+        }
+        out.extend((0..self.rays).map(|k| s.ranges.get(k).copied().unwrap_or(f64::NAN)));
+    }
+}
+
+/// Keeps every sample as columns of numbers ([`Columns`]): what a caller that analyses a
+/// run in memory (the Python package) reads, equal value for value to the CSV.
+#[derive(Debug, Clone, Default)]
+pub struct SignalRecorder {
+    /// The layout, once the run began.
+    pub columns: Columns,
+    /// Per column (in [`Columns::names`] order), its values.
+    pub data: Vec<Vec<f64>>,
+    /// The controller set of each row.
+    pub runs: Vec<String>,
+    /// `(run, t, message)`.
+    pub events: Vec<(String, f64, String)>,
+    row: Vec<f64>,
+}
+
+impl Recorder for SignalRecorder {
+    fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
+        self.columns = Columns::new(info);
+        self.data = vec![Vec::new(); self.columns.names().len()];
+        self.runs.clear();
+        self.events.clear();
+        Ok(())
+    }
+    fn record(&mut self, run: &str, sample: &Sample) -> Result<(), RecordError> {
+        self.columns.values(sample, &mut self.row);
+        for (col, v) in self.data.iter_mut().zip(&self.row) {
+            col.push(*v);
+        }
+        self.runs.push(run.to_owned());
+        Ok(())
+    }
+    fn event(&mut self, run: &str, t: f64, message: &str) -> Result<(), RecordError> {
+        self.events.push((run.to_owned(), t, message.to_owned()));
+        Ok(())
+    }
+    fn finish(&mut self) -> Result<(), RecordError> {
+        Ok(())
+    }
+}
+
+/// CSV of the logged signals: one row per sample, a `controller` column, then the
+/// [`Columns`]. Angles in rad, SI units; empty where a value does not exist (no sigma for
+/// PID).
+pub struct CsvRecorder<W: Write> {
+    out: W,
+    columns: Columns,
+    row: Vec<f64>,
+}
+
 impl<W: Write> CsvRecorder<W> {
     /// A recorder writing to `out` (the caller chooses the file and renames it when done).
     pub fn new(out: W) -> Self {
         Self {
             out,
-            steering: false,
-            diving: false,
-            vehicle: false,
-            actuators: 0,
-            rays: 0,
+            columns: Columns::default(),
+            row: Vec::new(),
         }
     }
 
@@ -235,89 +367,19 @@ fn fmt_value(v: f64) -> String {
 
 impl<W: Write> Recorder for CsvRecorder<W> {
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
-        self.steering = info.steering;
-        self.diving = info.diving;
-        self.vehicle = !info.linear;
-        let mut cols = vec!["controller".to_owned(), "t".to_owned()];
-        for plane in Plane::ALL {
-            if info.logs(plane) {
-                let names = plane.state_names();
-                for c in PLANE_COLUMNS {
-                    let c = match c {
-                        "x1" | "x2" | "x3" => {
-                            names[c[1..].parse::<usize>().unwrap_or(1) - 1].to_owned()
-                        }
-                        "x1_d" | "x2_d" | "x3_d" => {
-                            format!("{}_d", names[c[1..2].parse::<usize>().unwrap_or(1) - 1])
-                        }
-                        other => other.to_owned(),
-                    };
-                    cols.push(format!("{plane}_{c}"));
-                }
-            }
-        }
-        self.actuators = info.actuators.len();
-        if self.vehicle {
-            let pose = [
-                "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
-            ];
-            let current = ["current_n", "current_e", "current_d"];
-            for c in pose.iter().chain(info.actuators).chain(&current) {
-                cols.push(format!("vehicle_{c}"));
-            }
-        }
-        self.rays = 0;
-        for sensor in info.world.iter().flat_map(|w| &w.sensors) {
-            for k in 0..sensor.directions.len() {
-                cols.push(if sensor.directions.len() == 1 {
-                    format!("range_{}", sensor.name)
-                } else {
-                    format!("range_{}_{k}", sensor.name)
-                });
-                self.rays += 1;
-            }
-        }
-        writeln!(self.out, "{}", cols.join(",")).map_err(Self::io)
+        self.columns = Columns::new(info);
+        writeln!(self.out, "controller,{}", self.columns.names().join(",")).map_err(Self::io)
     }
 
     fn record(&mut self, run: &str, s: &Sample) -> Result<(), RecordError> {
-        let mut row = vec![run.to_owned(), format!("{}", s.t)];
-        for (on, p) in [(self.steering, &s.steering), (self.diving, &s.diving)] {
-            if on {
-                match p {
-                    Some(p) => {
-                        for v in
-                            p.x.iter()
-                                .chain(&p.x_d)
-                                .chain(&[p.y_ref, p.u_cmd, p.u, p.sigma, p.e, p.e_hat])
-                        {
-                            row.push(fmt_value(*v));
-                        }
-                    }
-                    None => row.extend(std::iter::repeat_n(String::new(), PLANE_COLUMNS.len())),
-                }
-            }
+        self.columns.values(s, &mut self.row);
+        let mut line = String::with_capacity(16 * self.row.len());
+        line.push_str(run);
+        for v in &self.row {
+            line.push(',');
+            line.push_str(&fmt_value(*v));
         }
-        if self.vehicle {
-            match &s.vehicle {
-                Some(v) => {
-                    for x in v
-                        .eta
-                        .iter()
-                        .chain(&v.nu)
-                        .chain(&v.actuators[..self.actuators])
-                        .chain(&v.current)
-                    {
-                        row.push(fmt_value(*x));
-                    }
-                }
-                None => row.extend(std::iter::repeat_n(String::new(), 15 + self.actuators)),
-            }
-        }
-        for k in 0..self.rays {
-            row.push(s.ranges.get(k).map_or(String::new(), |v| fmt_value(*v)));
-        }
-        writeln!(self.out, "{}", row.join(",")).map_err(Self::io)
+        writeln!(self.out, "{line}").map_err(Self::io)
     }
 
     fn finish(&mut self) -> Result<(), RecordError> {

@@ -10,7 +10,9 @@ use fathom_model::hull::Hull;
 use fathom_model::linearize::{LinearModel, linearize, trim};
 use fathom_model::vehicles::KindVisitor;
 pub use fathom_model::{AnyVehicle, BuiltIn};
-use fathom_scene::{LinearModelKind, Plane, PlantKind, Scene, Uncertainty, UncertaintyPattern};
+use fathom_scene::{
+    LinearModelKind, Plane, PlantKind, Scene, Uncertainty, UncertaintyPattern, VehicleSpec,
+};
 use nalgebra::{Matrix3, Vector3};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -439,6 +441,34 @@ fn open_loop_only(scene: &Scene) -> bool {
     })
 }
 
+/// The nominal vehicle of a scene's `[vehicle]` table: its base parameters (the defaults,
+/// or the vehicle file), the overrides by name, its physics; the hull checked.
+fn nominal_of<V: BuiltIn>(spec: &VehicleSpec) -> Result<(V::Params, V), SimError> {
+    let base = V::base_params(spec.definition.as_ref());
+    let params = with_params(&base, &spec.params, V::NAME)?;
+    let nominal = V::build(params.clone(), &spec.physics)
+        .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
+    nominal
+        .hull()
+        .check()
+        .map_err(|m| scene_err("vehicle.params", m))?;
+    Ok((params, nominal))
+}
+
+/// The vehicle a scene's `[vehicle]` table describes (as [`Scenario::build`] makes it,
+/// before any uncertainty): for callers that want the model alone (the Python package's
+/// `Vehicle`). Errors name the key (`vehicle.params.<name>`).
+pub fn vehicle_of(spec: &VehicleSpec) -> Result<AnyVehicle, SimError> {
+    struct Of<'a>(&'a VehicleSpec);
+    impl KindVisitor for Of<'_> {
+        type Output = Result<AnyVehicle, SimError>;
+        fn visit<V: BuiltIn>(self) -> Self::Output {
+            nominal_of::<V>(self.0).map(|(_, v)| v.into())
+        }
+    }
+    spec.model.visit(Of(spec))
+}
+
 impl Scenario {
     /// Build the scenario; errors name the scene key they are about.
     pub fn build(scene: &Scene) -> Result<Self, SimError> {
@@ -449,15 +479,8 @@ impl Scenario {
         let nonlinear = scene.plant.kind == PlantKind::Nonlinear;
         check_planes::<V>(scene)?;
         let uncertainty = scene.environment.uncertainty.filter(|u| u.percent > 0.0);
-        let base = V::base_params(scene.vehicle.definition.as_ref());
-        let params = with_params(&base, &scene.vehicle.params, V::NAME)?;
+        let (params, nominal) = nominal_of::<V>(&scene.vehicle)?;
         let physics = &scene.vehicle.physics;
-        let nominal = V::build(params.clone(), physics)
-            .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
-        nominal
-            .hull()
-            .check()
-            .map_err(|m| scene_err("vehicle.params", m))?;
         check_station(scene, &nominal)?;
         let models = models(&nominal, scene.plant.speed, scene.plant.model);
         let (n_trim, steering, diving, has_nominal) = match (models, scene.plant.propeller_rpm) {

@@ -11,7 +11,7 @@
 
 use std::sync::atomic::AtomicBool;
 
-use fathom_scene::{CurrentVariation, Scene, Uncertainty, UncertaintyPattern};
+use fathom_scene::{Scene, Uncertainty, UncertaintyPattern};
 use rayon::prelude::*;
 
 use crate::metrics::{PlaneMetrics, RunMetrics};
@@ -217,13 +217,8 @@ pub fn run_scene(base: &Scene, r: &SweepRun) -> Result<Scene, SimError> {
     });
     u.percent = r.uncertainty;
     u.pattern = UncertaintyPattern::Random;
-    u.seed = r.seed;
     scene.environment.uncertainty = Some(u);
-    if let Some(CurrentVariation::GaussMarkov { seed, .. }) =
-        scene.environment.current.as_mut().map(|c| &mut c.variation)
-    {
-        *seed = r.seed;
-    }
+    scene.reseed(r.seed);
     scene.output.recording = None;
     scene.output.csv = None;
     scene.output.metrics = None;

@@ -48,6 +48,20 @@ pub struct RunOutcome {
     pub steps: u64,
 }
 
+impl RunOutcome {
+    /// The metrics document of a run of `sc` (what `fathom run --metrics` writes and the
+    /// Python package's `Result.metrics` is): the scene's name, whether every set ran to
+    /// its end, the perturbation factors applied, and each set's metrics.
+    pub fn document(&self, sc: &Scenario) -> serde_json::Value {
+        serde_json::json!({
+            "scene": sc.scene.name,
+            "complete": self.failures.is_empty(),
+            "perturbation": sc.perturbation,
+            "runs": self.metrics,
+        })
+    }
+}
+
 /// How one controller set's run ended.
 #[derive(Debug)]
 pub struct SetOutcome {
@@ -346,12 +360,23 @@ impl Run {
     }
 
     fn log(&self, t: f64, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
+        let sample = self.sample_at(t);
+        self.record(&sample, recorders)
+    }
+
+    /// What a recorder would be given now: the vehicle, the sensors, and every controlled
+    /// plane's signals (as of the latest control instant).
+    pub fn sample(&self) -> Sample {
+        self.sample_at(self.t())
+    }
+
+    fn sample_at(&self, t: f64) -> Sample {
         let mut sample = self.bare_sample(t);
         for l in &self.loops {
             let s = Some(l.sample(self.plant.plane_state(l.plane)));
             *sample.plane_mut(l.plane) = s;
         }
-        self.record(&sample, recorders)
+        sample
     }
 
     /// The sample without plane signals: the vehicle and the sensors' latest ranges.
@@ -425,27 +450,39 @@ impl Run {
         Ok(())
     }
 
-    /// The run's metrics and how it ended.
-    pub fn finish(self) -> SetOutcome {
+    /// The run's metrics up to now.
+    pub fn metrics(&self) -> RunMetrics {
         let t_end = self.t();
         let mut metrics = RunMetrics {
-            controller: self.name,
+            controller: self.name.clone(),
             steering: None,
             diving: None,
             simulated_secs: t_end,
-            collisions: self.collisions,
+            collisions: self.collisions.clone(),
             cross_track: self.cross_track.finish(),
             station: self.station.as_ref().and_then(|s| s.acc.finish()),
         };
         for l in &self.loops {
             *metrics.plane_mut(l.plane) = Some(l.acc.finish(t_end));
         }
+        metrics
+    }
+
+    /// The run's metrics and how it ended.
+    pub fn finish(self) -> SetOutcome {
         SetOutcome {
-            metrics,
+            metrics: self.metrics(),
             failure: self.failure,
             steps: self.k,
         }
     }
+}
+
+/// What recorders are told before a scenario's first sample ([`Recorder::begin`]); a
+/// caller stepping [`Run`]s itself gives it to its recorders. `drawn`: a recorder will draw
+/// the run (the hull mesh and the world's geometry are built).
+pub fn run_info(sc: &Scenario, drawn: bool) -> Result<crate::RunInfo, SimError> {
+    logging::run_info(sc, drawn)
 }
 
 /// Run every controller set of the scenario, streaming samples to the recorders.
