@@ -125,6 +125,9 @@ struct Poses {
     quaternion: Vec<rerun::Quaternion>,
 }
 
+/// Length of a contact force's arrow in the recording (m per N).
+pub const CONTACT_ARROW_SCALE: f64 = 1e-3;
+
 /// Per run: where its series start (steering, diving) and its pose buffer.
 struct RunSlots {
     name: String,
@@ -134,6 +137,8 @@ struct RunSlots {
     poses: Poses,
     trajectory: Vec<[f32; 3]>,
     last_traj_t: f64,
+    /// The previous sample had contact forces drawn (so the next without clears them).
+    touching: bool,
     /// The run's colour in every view.
     colour: [u8; 3],
     /// Samples recorded so far.
@@ -363,6 +368,37 @@ impl RerunRecorder {
         result
     }
 
+    /// The contact forces as arrows at their points (NED), `CONTACT_ARROW_SCALE` m per
+    /// N; cleared when the contact ends.
+    fn contact_arrows(
+        &mut self,
+        i: usize,
+        t: f64,
+        c: &fathom_sim::contact::ContactSample,
+    ) -> Result<(), RecordError> {
+        let touching = !c.points.is_empty();
+        if !touching && !self.runs[i].touching {
+            return Ok(());
+        }
+        self.runs[i].touching = touching;
+        let path = format!("world/{}/contact", self.runs[i].name);
+        self.rec.set_duration_secs("sim_time", t);
+        let origins: Vec<[f32; 3]> = c.points.iter().map(|(p, _)| p.map(|v| v as f32)).collect();
+        let vectors: Vec<[f32; 3]> = c
+            .points
+            .iter()
+            .map(|(_, f)| f.map(|v| (v * CONTACT_ARROW_SCALE) as f32))
+            .collect();
+        self.rec
+            .log(
+                path,
+                &rerun::Arrows3D::from_vectors(vectors)
+                    .with_origins(origins)
+                    .with_colors([rerun::Color::from_rgb(255, 200, 40)]),
+            )
+            .map_err(backend)
+    }
+
     fn draw_sensors(
         &mut self,
         sensors: &[fathom_sim::world::SensorGeometry],
@@ -554,6 +590,7 @@ impl Recorder for RerunRecorder {
                 poses: Poses::default(),
                 trajectory: Vec::new(),
                 last_traj_t: f64::NEG_INFINITY,
+                touching: false,
                 colour: [r, g, b],
                 samples: 0,
             };
@@ -640,6 +677,9 @@ impl Recorder for RerunRecorder {
         }
         if let (Some(base), false) = (self.runs[i].sensors, s.ranges.is_empty()) {
             self.sensor_rays(i, base, s)?;
+        }
+        if let Some(c) = &s.contact {
+            self.contact_arrows(i, s.t, c)?;
         }
         if let Some(v) = &s.vehicle {
             let [x, y, z, phi, theta, psi] = v.eta;

@@ -782,20 +782,64 @@ fn piecewise_linear(times: &[f64], values: &[f64], t: f64) -> f64 {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum CollisionAction {
-    /// Recorded as an event; the run goes on.
+    /// The default: the contact pushes back (a spring-damper with friction at each contact
+    /// point of the hull, in the equations of motion; docs/WORLD.md), and is recorded.
     #[default]
+    Respond,
+    /// Recorded as an event; the vehicle passes through and the run goes on.
     Record,
     /// Recorded, and the run stops there (a failed run, exit code 1).
     Stop,
 }
 
+/// How a contact pushes back (`on_collision = "respond"`), world-wide in `[world.contact]`
+/// or per object (`contact = { ... }` on the seabed or an obstacle, over the world's).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactSpec {
+    /// Normal stiffness of each contact point of the hull (N/m); default: the vehicle's
+    /// weight over 1 cm (`m g / 0.01`).
+    pub stiffness: Option<f64>,
+    /// Coefficient of restitution of an impact, in [0.01, 1]; default 0.5.
+    pub restitution: Option<f64>,
+    /// Coulomb friction coefficient mu >= 0; default 0.5.
+    pub friction: Option<f64>,
+    /// Sliding speed over which friction reaches mu F_n (m/s, the regularisation of
+    /// Coulomb's law: mu F_n tanh(v / slip_speed)); default 0.01.
+    pub slip_speed: Option<f64>,
+}
+
+impl ContactSpec {
+    /// `self` with the keys it leaves unset taken from `base`.
+    pub fn over(&self, base: &ContactSpec) -> ContactSpec {
+        ContactSpec {
+            stiffness: self.stiffness.or(base.stiffness),
+            restitution: self.restitution.or(base.restitution),
+            friction: self.friction.or(base.friction),
+            slip_speed: self.slip_speed.or(base.slip_speed),
+        }
+    }
+}
+
+/// The default coefficient of restitution.
+pub const DEFAULT_RESTITUTION: f64 = 0.5;
+/// The default friction coefficient.
+pub const DEFAULT_FRICTION: f64 = 0.5;
+/// The default slip speed (m/s).
+pub const DEFAULT_SLIP_SPEED: f64 = 0.01;
+/// The default stiffness: the vehicle's weight over this penetration (m).
+pub const DEFAULT_PENETRATION_SCALE: f64 = 0.01;
+
 /// The world around the vehicle: everything in NED (x north, y east, z down, m).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WorldSpec {
-    /// `record` (default) or `stop`.
+    /// `respond` (default: the contact pushes back), `record` or `stop`.
     #[serde(default)]
     pub on_collision: CollisionAction,
+    /// How contacts push back (for `respond`): stiffness, restitution, friction.
+    #[serde(default)]
+    pub contact: ContactSpec,
     /// The seabed: flat, or a depth grid.
     pub seabed: Option<SeabedSpec>,
     /// Obstacles.
@@ -832,6 +876,9 @@ pub struct SeabedSpec {
     /// before it is triangulated (1: the grid as given).
     #[serde(default = "default_subdivide")]
     pub subdivide: usize,
+    /// The seabed's contact, over `[world.contact]`.
+    #[serde(default)]
+    pub contact: ContactSpec,
 }
 
 fn default_subdivide() -> usize {
@@ -879,6 +926,8 @@ pub struct ObstacleSpec {
     pub attitude_deg: [f64; 3],
     /// The shape and its size.
     pub shape: ObstacleShape,
+    /// The obstacle's contact, over `[world.contact]`.
+    pub contact: ContactSpec,
 }
 
 impl<'de> Deserialize<'de> for ObstacleSpec {
@@ -888,6 +937,7 @@ impl<'de> Deserialize<'de> for ObstacleSpec {
             name: t.take("name", || None)?,
             position: t.take("position", || None)?,
             attitude_deg: t.take("attitude_deg", || Some([0.0; 3]))?,
+            contact: t.take("contact", || Some(ContactSpec::default()))?,
             shape: t.kind("shape", None, "obstacle")?,
         })
     }

@@ -541,9 +541,58 @@ fn coordinate(path: &str, v: f64) -> Check {
 }
 
 fn world(w: &WorldSpec) -> Check {
+    contact("world.contact", &w.contact)?;
+    if let Some(b) = &w.seabed {
+        contact("world.seabed.contact", &b.contact)?;
+    }
+    for (i, o) in w.obstacles.iter().enumerate() {
+        contact(&format!("world.obstacle[{i}].contact"), &o.contact)?;
+    }
     seabed(w)?;
     obstacles(w)?;
     sensors(w)
+}
+
+/// The largest contact stiffness per point (N/m).
+const MAX_STIFFNESS: f64 = 1e9;
+
+/// A contact law's keys in range.
+fn contact(key: &str, c: &crate::ContactSpec) -> Check {
+    let within = |name: &str, v: Option<f64>, lo: f64, hi: f64, what: &str| -> Check {
+        match v {
+            Some(v) if !(v.is_finite() && (lo..=hi).contains(&v)) => Err((
+                format!("{key}.{name}"),
+                format!("{what} must be in [{lo}, {hi:e}], got {v}"),
+            )),
+            _ => Ok(()),
+        }
+    };
+    if let Some(k) = c.stiffness {
+        positive(&format!("{key}.stiffness"), k, "the stiffness (N/m)")?;
+    }
+    within(
+        "stiffness",
+        c.stiffness,
+        0.0,
+        MAX_STIFFNESS,
+        "the stiffness (N/m)",
+    )?;
+    within("restitution", c.restitution, 0.01, 1.0, "the restitution")?;
+    within(
+        "friction",
+        c.friction,
+        0.0,
+        10.0,
+        "the friction coefficient",
+    )?;
+    within(
+        "slip_speed",
+        c.slip_speed,
+        1e-6,
+        10.0,
+        "the slip speed (m/s)",
+    )?;
+    Ok(())
 }
 
 /// The seabed: one of flat, inline grid or CSV grid, in range.

@@ -17,6 +17,11 @@ pub trait HullParts {
     /// The parts below the body plane `z = waterline` (all of it when `None`): what
     /// displaces water.
     fn submerged_parts(&self, waterline: Option<f64>) -> Vec<ConvexPolyhedron>;
+    /// The contact points of the hull (body axes): where a contact pushes back
+    /// (crate::contact). A body of revolution: 12 sections of 8 points and the two tips;
+    /// a box: its corners, edge midpoints and face centres; pontoons: 12 sections of their
+    /// keel, bilges and deck edges each.
+    fn contact_points(&self) -> Vec<Vector>;
     /// The parts as one parry compound shape.
     fn compound(&self) -> SharedShape {
         SharedShape::compound(
@@ -50,6 +55,30 @@ impl HullParts for Hull {
                 .map(|side| pontoon_shape(p, side, None))
                 .to_vec(),
             Hull::Box(b) => vec![clip(&box_corners(b), None)],
+        }
+    }
+    fn contact_points(&self) -> Vec<Vector> {
+        match self {
+            Hull::Revolution(h) => h.surface_points(12, 8),
+            Hull::Catamaran(p) => [-1.0, 1.0]
+                .into_iter()
+                .flat_map(|side| pontoon_contact_points(p, side))
+                .collect(),
+            Hull::Box(b) => {
+                let (l, w, h) = (b.length / 2.0, b.width / 2.0, b.height / 2.0);
+                let mut pts = Vec::with_capacity(26);
+                for i in [-1.0, 0.0, 1.0] {
+                    for j in [-1.0, 0.0, 1.0] {
+                        for k in [-1.0, 0.0, 1.0] {
+                            // The centre is inside: only points on the surface.
+                            if i != 0.0 || j != 0.0 || k != 0.0 {
+                                pts.push(Vector::new(i * l, j * w, k * h));
+                            }
+                        }
+                    }
+                }
+                pts
+            }
         }
     }
     fn submerged_parts(&self, waterline: Option<f64>) -> Vec<ConvexPolyhedron> {
@@ -113,6 +142,23 @@ pub fn pontoon_shape(p: &Pontoons, side: f64, waterline: Option<f64>) -> ConvexP
         }
     }
     ConvexPolyhedron::from_convex_hull(&pts).expect("a pontoon has a 3D convex hull")
+}
+
+/// Contact points of the pontoon on `side`: 12 cosine-spaced sections, each at the keel
+/// and both sides at the keel, the mid-draft and the deck.
+fn pontoon_contact_points(p: &Pontoons, side: f64) -> Vec<Vector> {
+    let mut pts = Vec::new();
+    let stations = 12;
+    for i in 0..=stations {
+        let x = -p.length / 2.0 * (std::f64::consts::PI * i as f64 / stations as f64).cos();
+        for z in [p.draft, 0.5 * (p.draft - p.freeboard), -p.freeboard] {
+            let b = p.half_width(x, z).max(1e-4 * p.beam);
+            for s in [-1.0, 1.0] {
+                pts.push(Vector::new(x, side * p.y_offset + s * b, z));
+            }
+        }
+    }
+    pts
 }
 
 /// The parry side of a [`HullProfile`].

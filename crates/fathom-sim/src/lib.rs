@@ -37,6 +37,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod contact;
 pub mod environment;
 mod error;
 pub mod guidance;

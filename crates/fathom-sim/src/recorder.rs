@@ -54,6 +54,8 @@ pub struct Sample {
     pub vehicle: Option<VehicleSample>,
     /// The latest range of every sensor ray, sensors in scene order (m; NaN: no return).
     pub ranges: Vec<f64>,
+    /// The contact wrench and its points, when contacts push back (`respond`).
+    pub contact: Option<crate::contact::ContactSample>,
 }
 
 impl Sample {
@@ -103,6 +105,8 @@ pub struct RunInfo {
     pub diving: bool,
     /// `true` when the plant is a linear plane model (no 3D pose).
     pub linear: bool,
+    /// `true` when contacts push back: samples carry the contact wrench.
+    pub contact: bool,
 }
 
 impl RunInfo {
@@ -190,7 +194,8 @@ const PLANE_COLUMNS: [&str; 12] = [
 /// order (NaN where a value does not exist, such as sigma under PID). One layout for every
 /// recorder of columns (the CSV, the Python package's arrays): per plane
 /// `<plane>_<state>` ..., the vehicle's pose, actuators and current, and the range of
-/// each sensor ray (`range_<sensor>` or `range_<sensor>_<beam>`).
+/// each sensor ray (`range_<sensor>` or `range_<sensor>_<beam>`); with contacts that push
+/// back, the contact wrench `contact_X` ... `contact_N` (body axes) before the ranges.
 #[derive(Debug, Clone, Default)]
 pub struct Columns {
     names: Vec<String>,
@@ -198,8 +203,19 @@ pub struct Columns {
     diving: bool,
     vehicle: bool,
     actuators: usize,
+    contact: bool,
     rays: usize,
 }
+
+/// The contact wrench's columns: body axes, N and N m (a world that responds).
+const CONTACT_COLUMNS: [&str; 6] = [
+    "contact_X",
+    "contact_Y",
+    "contact_Z",
+    "contact_K",
+    "contact_M",
+    "contact_N",
+];
 
 impl Columns {
     /// The layout of a run described by `info`.
@@ -230,6 +246,9 @@ impl Columns {
                 names.push(format!("vehicle_{c}"));
             }
         }
+        if info.contact {
+            names.extend(CONTACT_COLUMNS.iter().map(|c| (*c).to_owned()));
+        }
         let mut rays = 0;
         for sensor in info.world.iter().flat_map(|w| &w.sensors) {
             for k in 0..sensor.directions.len() {
@@ -247,6 +266,7 @@ impl Columns {
             diving: info.diving,
             vehicle,
             actuators: info.actuators.len(),
+            contact: info.contact,
             rays,
         }
     }
@@ -280,6 +300,9 @@ impl Columns {
                 }
                 None => out.extend(std::iter::repeat_n(f64::NAN, 15 + self.actuators)),
             }
+        }
+        if self.contact {
+            out.extend(s.contact.as_ref().map_or([0.0; 6], |c| c.wrench));
         }
         out.extend((0..self.rays).map(|k| s.ranges.get(k).copied().unwrap_or(f64::NAN)));
     }

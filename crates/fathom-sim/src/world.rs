@@ -20,7 +20,8 @@
 //! cast rays through rapier's query pipeline at their own rates.
 
 use fathom_scene::{
-    CollisionAction, ObstacleShape, ObstacleSpec, SeabedSpec, SensorKind, SensorSpec, WorldSpec,
+    CollisionAction, ContactSpec, ObstacleShape, ObstacleSpec, SeabedSpec, SensorKind, SensorSpec,
+    WorldSpec,
 };
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::glamx::{DQuat, EulerRot};
@@ -38,6 +39,7 @@ use rapier3d_f64::prelude::{
 };
 
 use crate::SimError;
+use crate::contact::{ContactLaw, ContactResponse, Surface};
 use crate::environment::standard_normal;
 
 /// `eta = [x y z phi theta psi]` (NED, rad) as a rapier/parry pose: translation `[x y z]`,
@@ -54,7 +56,7 @@ pub type Mesh = (Vec<[f64; 3]>, Vec<[u32; 3]>);
 
 /// What a world object is, for the cheap pre-checks and the reports.
 #[derive(Debug, Clone)]
-enum Bound {
+pub(crate) enum Bound {
     /// Flat seabed at this depth.
     Flat(f64),
     /// Seabed grid: the depths (rows north, columns east) and where they are.
@@ -78,7 +80,42 @@ pub struct Grid {
     pub depths: Vec<Vec<f64>>,
 }
 
+impl Bound {
+    /// Whether the sphere of radius `r` about `c` (NED) can touch the object.
+    pub(crate) fn near(&self, c: Vector, r: f64) -> bool {
+        match self {
+            Bound::Flat(depth) => c.z + r >= *depth,
+            Bound::Grid(g) => c.z + r >= g.shallowest_under(c.x, c.y, r),
+            Bound::Box(b) => {
+                let sphere = Aabb::new(c - Vector::splat(r), c + Vector::splat(r));
+                b.intersects(&sphere)
+            }
+        }
+    }
+}
+
 impl Grid {
+    /// The slopes `(d depth / d north, d depth / d east)` of the bilinear surface at
+    /// (north, east); zero beyond the grid, where its depth is held.
+    pub fn gradient(&self, x: f64, y: f64) -> (f64, f64) {
+        let (ni, nj) = (self.depths.len(), self.depths[0].len());
+        let fi = (x - self.x0) / self.dx;
+        let fj = (y - self.y0) / self.dy;
+        let inside_i = (0.0..=(ni - 1) as f64).contains(&fi);
+        let inside_j = (0.0..=(nj - 1) as f64).contains(&fj);
+        let fi_c = fi.clamp(0.0, (ni - 1) as f64);
+        let fj_c = fj.clamp(0.0, (nj - 1) as f64);
+        let (i, j) = ((fi_c as usize).min(ni - 2), (fj_c as usize).min(nj - 2));
+        let (s, t) = (fi_c - i as f64, fj_c - j as f64);
+        let d = &self.depths;
+        let dd_ds = (1.0 - t) * (d[i + 1][j] - d[i][j]) + t * (d[i + 1][j + 1] - d[i][j + 1]);
+        let dd_dt = (1.0 - s) * (d[i][j + 1] - d[i][j]) + s * (d[i + 1][j + 1] - d[i + 1][j]);
+        (
+            if inside_i { dd_ds / self.dx } else { 0.0 },
+            if inside_j { dd_dt / self.dy } else { 0.0 },
+        )
+    }
+
     /// The depth by bilinear interpolation at (north, east), clamped to the grid.
     pub fn bilinear(&self, x: f64, y: f64) -> f64 {
         let (ni, nj) = (self.depths.len(), self.depths[0].len());
@@ -160,9 +197,14 @@ pub fn seabed_grid(g: &Grid) -> (HeightField, Pose) {
 
 struct Object {
     name: String,
+    /// Its table in the scene (`world.seabed`, `world.obstacle[2]`), for errors.
+    key: String,
     bound: Bound,
     collider: ColliderHandle,
     touching: bool,
+    /// What its contact points probe, and its contact law's keys (over the world's).
+    surface: Surface,
+    contact: ContactSpec,
 }
 
 /// A contact that began: the vehicle touched `object`.
@@ -234,6 +276,8 @@ pub struct World {
     /// What a collision does.
     pub on_collision: CollisionAction,
     geometry: WorldGeometry,
+    /// The contact response, once [`World::respond`] set it up.
+    response: Option<ContactResponse>,
 }
 
 fn world_err(key: String, message: impl Into<String>) -> SimError {
@@ -310,7 +354,16 @@ impl Builder {
         }
     }
 
-    fn add(&mut self, name: &str, shape: SharedShape, pose: Pose, bound: Bound) {
+    fn add(&mut self, name: &str, key: String, shape: SharedShape, pose: Pose, bound: Bound) {
+        let surface = match &bound {
+            Bound::Flat(depth) => Surface::Flat(*depth),
+            Bound::Grid(g) => Surface::Grid(g.clone()),
+            Bound::Box(aabb) => Surface::Solid {
+                shape: shape.clone(),
+                pose,
+                aabb: *aabb,
+            },
+        };
         let collider = self.colliders.insert_with_parent(
             ColliderBuilder::new(shape).position(pose),
             self.ground,
@@ -318,9 +371,12 @@ impl Builder {
         );
         self.objects.push(Object {
             name: name.to_owned(),
+            key,
             bound,
             collider,
             touching: false,
+            surface,
+            contact: ContactSpec::default(),
         });
     }
 
@@ -330,7 +386,13 @@ impl Builder {
             // Outward normal up (-z), through the point at the seabed depth.
             let pose = Pose::from_translation(Vector::new(0.0, 0.0, depth));
             let shape = SharedShape::new(HalfSpace::new(Vector::new(0.0, 0.0, -1.0)));
-            self.add("seabed", shape, pose, Bound::Flat(depth));
+            self.add(
+                "seabed",
+                "world.seabed".into(),
+                shape,
+                pose,
+                Bound::Flat(depth),
+            );
             let h = 1000.0;
             let square = vec![
                 [-h, -h, depth],
@@ -360,12 +422,19 @@ impl Builder {
         self.geometry
             .meshes
             .push(("seabed".into(), mesh_of(&v, &t, &pose)));
-        self.add("seabed", SharedShape::new(field), pose, Bound::Grid(grid));
+        let key = "world.seabed".into();
+        self.add(
+            "seabed",
+            key,
+            SharedShape::new(field),
+            pose,
+            Bound::Grid(grid),
+        );
         Ok(())
     }
 
     /// An obstacle at its pose.
-    fn obstacle(&mut self, o: &ObstacleSpec) {
+    fn obstacle(&mut self, i: usize, o: &ObstacleSpec) {
         let [roll, pitch, yaw] = o.attitude_deg.map(f64::to_radians);
         let [x, y, z] = o.position;
         let pose = ned_pose(&[x, y, z, roll, pitch, yaw]);
@@ -373,7 +442,7 @@ impl Builder {
         let at = pose * local;
         let bound = Bound::Box(shape.compute_aabb(&at));
         self.geometry.meshes.push((o.name.clone(), mesh));
-        self.add(&o.name, shape, at, bound);
+        self.add(&o.name, format!("world.obstacle[{i}]"), shape, at, bound);
     }
 }
 
@@ -444,9 +513,15 @@ impl World {
         let mut b = Builder::new();
         if let Some(seabed) = &spec.seabed {
             b.seabed(seabed)?;
+            if let Some(o) = b.objects.last_mut() {
+                o.contact = seabed.contact.over(&spec.contact);
+            }
         }
-        for o in &spec.obstacles {
-            b.obstacle(o);
+        for (i, o) in spec.obstacles.iter().enumerate() {
+            b.obstacle(i, o);
+            if let Some(last) = b.objects.last_mut() {
+                last.contact = o.contact.over(&spec.contact);
+            }
         }
         let Builder {
             mut bodies,
@@ -499,7 +574,50 @@ impl World {
             ranges: vec![f64::NAN; n_rays],
             on_collision: spec.on_collision,
             geometry,
+            response: None,
         })
+    }
+
+    /// Make contacts push back (`on_collision = "respond"`): the hull's contact points
+    /// `skin` (body axes) on a vehicle of mass `mass` (kg) under gravity `g`, integrated at
+    /// the step `h` (s). A stiffness too high for the step is an error at its key.
+    pub fn respond(
+        &mut self,
+        skin: Vec<Vector>,
+        mass: f64,
+        g: f64,
+        h: f64,
+    ) -> Result<(), SimError> {
+        let objects = self
+            .objects
+            .iter()
+            .map(|o| {
+                let law = ContactLaw::new(&o.contact, mass, g);
+                (o.surface.clone(), o.bound.clone(), law)
+            })
+            .collect();
+        let response = ContactResponse::new(skin, mass, objects, h).map_err(|(i, message)| {
+            let o = &self.objects[i];
+            let own = o.contact.stiffness.is_some();
+            let key = if own {
+                format!("{}.contact.stiffness", o.key)
+            } else {
+                "world.contact.stiffness".to_owned()
+            };
+            world_err(key, message)
+        })?;
+        self.response = Some(response);
+        Ok(())
+    }
+
+    /// The contact response, when contacts push back.
+    pub fn response(&self) -> Option<&ContactResponse> {
+        self.response.as_ref()
+    }
+
+    /// The contact response, to settle after a step.
+    pub fn response_mut(&mut self) -> Option<&mut ContactResponse> {
+        self.response.as_mut()
     }
 
     /// The static geometry, for recorders.
@@ -520,16 +638,10 @@ impl World {
     pub fn contacts(&mut self, t: f64) -> Vec<Contact> {
         let c = self.pose.translation;
         let r = self.hull_radius;
-        let sphere = Aabb::new(c - Vector::splat(r), c + Vector::splat(r));
         let mut began = Vec::new();
         for o in &mut self.objects {
             // Skip what cannot touch the hull's bounding sphere.
-            let near = match &o.bound {
-                Bound::Flat(depth) => c.z + r >= *depth,
-                Bound::Grid(g) => c.z + r >= g.shallowest_under(c.x, c.y, r),
-                Bound::Box(b) => b.intersects(&sphere),
-            };
-            if !near {
+            if !o.bound.near(c, r) {
                 o.touching = false;
                 continue;
             }

@@ -291,6 +291,17 @@ impl super::AnyVehicle {
         }
         self.visit(Inputs)
     }
+    /// Its mass, buoyancy and inertia ([`BuiltIn::mass_properties`]).
+    pub fn mass_properties(&self) -> MassProperties {
+        struct Props;
+        impl VehicleVisitor for Props {
+            type Output = MassProperties;
+            fn visit<V: BuiltIn>(self, v: &V) -> Self::Output {
+                v.mass_properties()
+            }
+        }
+        self.visit(Props)
+    }
     /// The unit of its plane inputs ([`crate::linearize::Trimmable::INPUT_UNIT`]).
     pub fn input_unit(&self) -> &'static str {
         struct Unit;

@@ -70,7 +70,13 @@ fn nonlinear<V: BuiltIn>(
     let (x, u) = initial_state(&vehicle, &sc.scene, sc.n_trim_rpm);
     let currents = CurrentProcess::new(sc.scene.environment.current);
     let x = moving_with_current(x, &sc.scene.vehicle.initial, &currents);
+    // M is positive definite for every vehicle the registry builds (its own checks).
+    let m_inv = vehicle
+        .mass_matrix()
+        .try_inverse()
+        .unwrap_or_else(nalgebra::Matrix6::zeros);
     Box::new(NonlinearSim {
+        m_inv,
         vehicle,
         x,
         base: u,

@@ -66,5 +66,10 @@ pub(crate) fn run_info(sc: &Scenario, drawn: bool) -> Result<RunInfo, SimError> 
         steering: plane_used(scene, Plane::Steering),
         diving: plane_used(scene, Plane::Diving),
         linear,
+        contact: !linear
+            && scene
+                .world
+                .as_ref()
+                .is_some_and(|w| w.on_collision == fathom_scene::CollisionAction::Respond),
     })
 }

@@ -158,7 +158,15 @@ impl Run {
         let world = match (&sc.scene.world, plant.vehicle()) {
             (Some(w), Some(v)) => {
                 let mut world = World::new(w, sc.hull.parts())?;
+                if w.on_collision == fathom_scene::CollisionAction::Respond {
+                    let mp = sc.vehicle.mass_properties();
+                    let h = sc.scene.simulation.step;
+                    world.respond(sc.hull.contact_points(), mp.mass, mp.g, h)?;
+                }
                 world.set_pose(&v.eta);
+                if let Some(r) = world.response_mut() {
+                    r.settle(plant.state());
+                }
                 world.scan(0.0);
                 Some(world)
             }
@@ -391,6 +399,11 @@ impl Run {
                 .world
                 .as_ref()
                 .map_or_else(Vec::new, |w| w.ranges().to_vec()),
+            contact: self
+                .world
+                .as_ref()
+                .and_then(World::response)
+                .map(|r| r.latest().clone()),
         }
     }
 
@@ -420,7 +433,27 @@ impl Run {
 
     /// The plant over `[t, t + h)`, the state check, and the world at the new pose.
     fn advance(&mut self, t: f64, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
-        if let Err(e) = self.plant.step(t, self.clock.h, self.fins()) {
+        let (h, fins) = (self.clock.h, self.fins());
+        let stepped = match self.world.as_ref().and_then(World::response) {
+            Some(response) => {
+                let x = self.plant.state();
+                // Near an object (within what the step can travel), the step is
+                // subdivided and the contact wrench joins the equations of motion.
+                let speed = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+                let n = if response.near(x, 2.0 * speed * h + 0.01) {
+                    response.substeps
+                } else {
+                    1
+                };
+                let push = |x: &[f64]| response.wrench(x);
+                self.plant.step_pushed(t, h, fins, n, &push)
+            }
+            None => self.plant.step(t, h, fins),
+        };
+        if let Some(r) = self.world.as_mut().and_then(World::response_mut) {
+            r.settle(self.plant.state());
+        }
+        if let Err(e) = stepped {
             self.failure = Some(SimError::Model {
                 run: self.name.clone(),
                 t_secs: t,

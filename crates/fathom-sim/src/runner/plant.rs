@@ -36,6 +36,20 @@ pub(crate) trait PlantSim: Send {
     ) -> Result<Vector3<f64>, ModelError>;
     /// Advance by `h` with the fins (and any overridden command channels) held.
     fn step(&mut self, t: f64, h: f64, fins: PerPlane<Option<f64>>) -> Result<(), ModelError>;
+    /// As [`PlantSim::step`], in `substeps` equal steps, with the body wrench
+    /// `push(x)` (`[X Y Z K M N]`, a function of the state) added to `tau` in every stage:
+    /// the contact response. A plant without a vehicle has no contacts.
+    fn step_pushed(
+        &mut self,
+        t: f64,
+        h: f64,
+        fins: PerPlane<Option<f64>>,
+        substeps: u32,
+        push: &dyn Fn(&[f64]) -> [f64; 6],
+    ) -> Result<(), ModelError> {
+        let _ = (substeps, push);
+        self.step(t, h, fins)
+    }
     /// Hold the plane inputs `fins` from time `t` on (what the next step applies, and the
     /// actuators a sample shows).
     fn hold(&mut self, fins: PerPlane<Option<f64>>, t: f64) {
@@ -187,6 +201,8 @@ pub(crate) struct NonlinearSim<V: BuiltIn> {
     pub overrides: Vec<(usize, f64)>,
     /// The plane inputs held since `held.1` (s).
     pub held: (PerPlane<Option<f64>>, f64),
+    /// `M^-1` (constant for every vehicle here), for a wrench added to `tau`.
+    pub m_inv: nalgebra::Matrix6<f64>,
 }
 
 impl<V: BuiltIn> NonlinearSim<V> {
@@ -241,6 +257,42 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
         let (vehicle, current) = (&self.vehicle, self.current);
         let f = |_t: f64, x: &V::State| vehicle.xdot(x, &u, &current);
         self.x = self.stepper.advance(f, t, &self.x, h)?;
+        if self.currents.varies() {
+            self.currents.advance(h);
+            self.current = self.currents.at(t + h);
+        }
+        Ok(())
+    }
+    fn step_pushed(
+        &mut self,
+        t: f64,
+        h: f64,
+        fins: PerPlane<Option<f64>>,
+        substeps: u32,
+        push: &dyn Fn(&[f64]) -> [f64; 6],
+    ) -> Result<(), ModelError> {
+        let u = self.command(fins, t);
+        self.held = (fins, t);
+        self.overrides.clear();
+        let (vehicle, current, m_inv) = (&self.vehicle, self.current, self.m_inv);
+        // M nu_dot = tau + tau_contact + ...: nu_dot gains M^-1 tau_contact (Fossen 2021,
+        // Eq. 6.1 with the contact as an external force).
+        let f = |_t: f64, x: &V::State| {
+            let mut xd = vehicle.xdot(x, &u, &current)?;
+            let tau = nalgebra::Vector6::from(push(x.as_slice()));
+            let a = m_inv * tau;
+            for (d, a) in xd.as_mut_slice()[..6].iter_mut().zip(a.iter()) {
+                *d += a;
+            }
+            Ok(xd)
+        };
+        let n = substeps.max(1);
+        let hs = h / f64::from(n);
+        for k in 0..n {
+            self.x = self
+                .stepper
+                .advance(f, t + f64::from(k) * hs, &self.x, hs)?;
+        }
         if self.currents.varies() {
             self.currents.advance(h);
             self.current = self.currents.at(t + h);

@@ -108,6 +108,7 @@ fn flat_world(depth: f64, sensors: Vec<SensorSpec>) -> World {
             dx: None,
             dy: None,
             subdivide: 1,
+            contact: Default::default(),
         }),
         sensors,
         ..WorldSpec::default()
