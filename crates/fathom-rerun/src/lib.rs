@@ -125,9 +125,6 @@ struct Poses {
     quaternion: Vec<rerun::Quaternion>,
 }
 
-/// Length of a contact force's arrow in the recording (m per N).
-pub const CONTACT_ARROW_SCALE: f64 = 1e-3;
-
 /// Per run: where its series start (steering, diving) and its pose buffer.
 struct RunSlots {
     name: String,
@@ -158,6 +155,8 @@ pub struct RerunRecorder {
     runs: Vec<RunSlots>,
     /// The sensors' names, beam directions (body) and maximum ranges.
     sensors: Vec<fathom_sim::world::SensorGeometry>,
+    /// Contact force arrows' length (m per N).
+    contact_scale: f64,
 }
 
 fn backend(e: impl std::error::Error + Send + Sync + 'static) -> RecordError {
@@ -274,6 +273,7 @@ impl RerunRecorder {
             series: Vec::new(),
             runs: Vec::new(),
             sensors: Vec::new(),
+            contact_scale: 0.0,
         })
     }
 
@@ -368,8 +368,8 @@ impl RerunRecorder {
         result
     }
 
-    /// The contact forces as arrows at their points (NED), `CONTACT_ARROW_SCALE` m per
-    /// N; cleared when the contact ends.
+    /// The contact forces as arrows at their points (NED), the vehicle's weight drawn 1 m
+    /// long ([`RunInfo::contact_scale`]); cleared when the contact ends.
     fn contact_arrows(
         &mut self,
         i: usize,
@@ -387,7 +387,7 @@ impl RerunRecorder {
         let vectors: Vec<[f32; 3]> = c
             .points
             .iter()
-            .map(|(_, f)| f.map(|v| (v * CONTACT_ARROW_SCALE) as f32))
+            .map(|(_, f)| f.map(|v| (v * self.contact_scale) as f32))
             .collect();
         self.rec
             .log(
@@ -512,6 +512,7 @@ impl RerunRecorder {
 
 impl Recorder for RerunRecorder {
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
+        self.contact_scale = info.contact_scale;
         self.blueprint(info)?;
         // A linear plane model has no pose: no 3D view for it.
         if !info.linear {

@@ -246,6 +246,8 @@ pub(crate) struct Responding {
     pub bound: Bound,
     pub law: ContactLaw,
     impact: Vec<f64>,
+    /// Any point touching after the latest substep.
+    touching: bool,
 }
 
 /// The contact wrench and where it acts, at one instant (for samples and recordings).
@@ -268,6 +270,8 @@ pub struct ContactResponse {
     /// Integration substeps per step while the hull is near an object.
     pub substeps: u32,
     latest: ContactSample,
+    /// Contacts that began since the world last asked: (object, NED point, penetration).
+    began: Vec<(usize, [f64; 3], f64)>,
 }
 
 /// The most substeps a step is divided into while in contact.
@@ -285,7 +289,8 @@ struct PointForce {
     /// NED: the point and the force.
     p: Vector,
     f: Vector,
-    /// Normal speed into the surface (m/s).
+    /// Penetration (m) and its rate into the surface (m/s).
+    delta: f64,
     delta_dot: f64,
 }
 
@@ -330,10 +335,12 @@ impl ContactResponse {
                     bound,
                     law,
                     impact: vec![f64::NAN; points],
+                    touching: false,
                 })
                 .collect(),
             substeps,
             latest: ContactSample::default(),
+            began: Vec::new(),
         })
     }
 
@@ -383,6 +390,7 @@ impl ContactResponse {
                     f_body: pose.rotation.inverse() * f,
                     p,
                     f,
+                    delta,
                     delta_dot,
                 });
             }
@@ -408,8 +416,13 @@ impl ContactResponse {
     pub fn settle(&mut self, x: &[f64]) {
         let mut touching: Vec<(usize, usize, f64)> = Vec::new();
         let mut latest = ContactSample::default();
+        let mut deepest: Vec<Option<([f64; 3], f64)>> = vec![None; self.objects.len()];
         self.forces(x, |pf| {
             touching.push((pf.object, pf.point, pf.delta_dot));
+            let d = &mut deepest[pf.object];
+            if d.is_none_or(|(_, delta)| pf.delta > delta) {
+                *d = Some((pf.p.to_array(), pf.delta));
+            }
             let m = pf.r.cross(pf.f_body);
             for k in 0..3 {
                 latest.wrench[k] += pf.f_body[k];
@@ -425,14 +438,25 @@ impl ContactResponse {
                 *slot = delta_dot.max(MIN_IMPACT_SPEED);
             }
         }
-        for (o, still) in self.objects.iter_mut().zip(still) {
+        for (oi, (o, still)) in self.objects.iter_mut().zip(still).enumerate() {
             for (slot, s) in o.impact.iter_mut().zip(still) {
                 if !s {
                     *slot = f64::NAN;
                 }
             }
+            let now = deepest[oi];
+            if let (Some((p, delta)), false) = (now, o.touching) {
+                self.began.push((oi, p, delta));
+            }
+            o.touching = now.is_some();
         }
         self.latest = latest;
+    }
+
+    /// The contacts that began since the last call: (object index, NED point where the
+    /// deepest point touched, its penetration).
+    pub fn take_began(&mut self) -> Vec<(usize, [f64; 3], f64)> {
+        std::mem::take(&mut self.began)
     }
 
     /// The wrench and its points after the latest step.

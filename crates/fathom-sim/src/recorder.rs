@@ -107,6 +107,8 @@ pub struct RunInfo {
     pub linear: bool,
     /// `true` when contacts push back: samples carry the contact wrench.
     pub contact: bool,
+    /// The length to draw a contact force at (m per N): the vehicle's weight is 1 m.
+    pub contact_scale: f64,
 }
 
 impl RunInfo {

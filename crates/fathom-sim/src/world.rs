@@ -205,6 +205,8 @@ struct Object {
     /// What its contact points probe, and its contact law's keys (over the world's).
     surface: Surface,
     contact: ContactSpec,
+    /// Its own table set `contact.stiffness` (for where an error points).
+    own_stiffness: bool,
 }
 
 /// A contact that began: the vehicle touched `object`.
@@ -377,6 +379,7 @@ impl Builder {
             touching: false,
             surface,
             contact: ContactSpec::default(),
+            own_stiffness: false,
         });
     }
 
@@ -515,12 +518,14 @@ impl World {
             b.seabed(seabed)?;
             if let Some(o) = b.objects.last_mut() {
                 o.contact = seabed.contact.over(&spec.contact);
+                o.own_stiffness = seabed.contact.stiffness.is_some();
             }
         }
         for (i, o) in spec.obstacles.iter().enumerate() {
             b.obstacle(i, o);
             if let Some(last) = b.objects.last_mut() {
                 last.contact = o.contact.over(&spec.contact);
+                last.own_stiffness = o.contact.stiffness.is_some();
             }
         }
         let Builder {
@@ -598,8 +603,7 @@ impl World {
             .collect();
         let response = ContactResponse::new(skin, mass, objects, h).map_err(|(i, message)| {
             let o = &self.objects[i];
-            let own = o.contact.stiffness.is_some();
-            let key = if own {
+            let key = if o.own_stiffness {
                 format!("{}.contact.stiffness", o.key)
             } else {
                 "world.contact.stiffness".to_owned()
@@ -636,6 +640,20 @@ impl World {
     /// Contacts that began at this pose (a contact is reported once, when it starts; it can
     /// start again after the vehicle has left the object).
     pub fn contacts(&mut self, t: f64) -> Vec<Contact> {
+        // Responding, the contact points say when a contact began (also one that began
+        // and ended within a step's substeps).
+        if let Some(r) = self.response.as_mut() {
+            return r
+                .take_began()
+                .into_iter()
+                .map(|(i, point, penetration)| Contact {
+                    t,
+                    object: self.objects[i].name.clone(),
+                    point,
+                    penetration,
+                })
+                .collect();
+        }
         let c = self.pose.translation;
         let r = self.hull_radius;
         let mut began = Vec::new();

@@ -71,5 +71,9 @@ pub(crate) fn run_info(sc: &Scenario, drawn: bool) -> Result<RunInfo, SimError> 
                 .world
                 .as_ref()
                 .is_some_and(|w| w.on_collision == fathom_scene::CollisionAction::Respond),
+        contact_scale: {
+            let mp = sc.vehicle.mass_properties();
+            1.0 / (mp.mass * mp.g)
+        },
     })
 }

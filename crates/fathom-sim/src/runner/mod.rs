@@ -102,9 +102,33 @@ impl Clock {
     }
 }
 
-/// Design every controller of the scenario once, so that a design that cannot be made is
-/// an error of the scenario (naming its key), not of a run.
+/// The world of a run at the vehicle's initial pose, responding to contacts when the
+/// scene says so (a stiffness too high for the step is an error at its key).
+fn world_of(sc: &Scenario, plant: &dyn PlantSim) -> Result<Option<World>, SimError> {
+    let (Some(w), Some(v)) = (&sc.scene.world, plant.vehicle()) else {
+        return Ok(None);
+    };
+    let mut world = World::new(w, sc.hull.parts())?;
+    if w.on_collision == fathom_scene::CollisionAction::Respond {
+        let mp = sc.vehicle.mass_properties();
+        let h = sc.scene.simulation.step;
+        world.respond(sc.hull.contact_points(), mp.mass, mp.g, h)?;
+    }
+    world.set_pose(&v.eta);
+    if let Some(r) = world.response_mut() {
+        r.settle(plant.state());
+    }
+    world.scan(0.0);
+    Ok(Some(world))
+}
+
+/// Design every controller of the scenario once, and set up its world, so that a design
+/// or a contact law that cannot be made is an error of the scenario (naming its key), not
+/// of a run.
 pub(crate) fn check_designs(sc: &Scenario) -> Result<(), SimError> {
+    if sc.scene.world.is_some() {
+        world_of(sc, initial::plant(sc)?.as_ref())?;
+    }
     let period = sc.scene.simulation.control_period();
     for (ci, set) in sc.scene.controllers.iter().enumerate() {
         for plane in Plane::ALL {
@@ -155,23 +179,7 @@ impl Run {
     pub fn new(sc: &Scenario, set: usize) -> Result<Self, SimError> {
         let spec = &sc.scene.controllers[set];
         let plant = initial::plant(sc)?;
-        let world = match (&sc.scene.world, plant.vehicle()) {
-            (Some(w), Some(v)) => {
-                let mut world = World::new(w, sc.hull.parts())?;
-                if w.on_collision == fathom_scene::CollisionAction::Respond {
-                    let mp = sc.vehicle.mass_properties();
-                    let h = sc.scene.simulation.step;
-                    world.respond(sc.hull.contact_points(), mp.mass, mp.g, h)?;
-                }
-                world.set_pose(&v.eta);
-                if let Some(r) = world.response_mut() {
-                    r.settle(plant.state());
-                }
-                world.scan(0.0);
-                Some(world)
-            }
-            _ => None,
-        };
+        let world = world_of(sc, plant.as_ref())?;
         let mut loops = Vec::new();
         for plane in Plane::ALL {
             if let Some(c) = spec.plane(plane) {
@@ -434,7 +442,7 @@ impl Run {
     /// The plant over `[t, t + h)`, the state check, and the world at the new pose.
     fn advance(&mut self, t: f64, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
         let (h, fins) = (self.clock.h, self.fins());
-        let stepped = match self.world.as_ref().and_then(World::response) {
+        let stepped = match self.world.as_mut().and_then(World::response_mut) {
             Some(response) => {
                 let x = self.plant.state();
                 // Near an object (within what the step can travel), the step is
@@ -445,14 +453,10 @@ impl Run {
                 } else {
                     1
                 };
-                let push = |x: &[f64]| response.wrench(x);
-                self.plant.step_pushed(t, h, fins, n, &push)
+                self.plant.step_pushed(t, h, fins, n, response)
             }
             None => self.plant.step(t, h, fins),
         };
-        if let Some(r) = self.world.as_mut().and_then(World::response_mut) {
-            r.settle(self.plant.state());
-        }
         if let Err(e) = stepped {
             self.failure = Some(SimError::Model {
                 run: self.name.clone(),

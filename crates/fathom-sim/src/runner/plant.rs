@@ -23,6 +23,23 @@ impl Disturbance {
     }
 }
 
+/// A wrench that depends on the state, added to `tau` (the contact response).
+pub(crate) trait Push {
+    /// The body wrench `[X Y Z K M N]` at the state `x`.
+    fn wrench(&self, x: &[f64]) -> [f64; 6];
+    /// After each (sub)step, the new state: what the wrench remembers between steps.
+    fn settle(&mut self, x: &[f64]);
+}
+
+impl Push for crate::contact::ContactResponse {
+    fn wrench(&self, x: &[f64]) -> [f64; 6] {
+        crate::contact::ContactResponse::wrench(self, x)
+    }
+    fn settle(&mut self, x: &[f64]) {
+        crate::contact::ContactResponse::settle(self, x);
+    }
+}
+
 /// What the runner needs of a plant.
 pub(crate) trait PlantSim: Send {
     /// The plane state `[v r psi]` or `[q theta z]`.
@@ -37,15 +54,15 @@ pub(crate) trait PlantSim: Send {
     /// Advance by `h` with the fins (and any overridden command channels) held.
     fn step(&mut self, t: f64, h: f64, fins: PerPlane<Option<f64>>) -> Result<(), ModelError>;
     /// As [`PlantSim::step`], in `substeps` equal steps, with the body wrench
-    /// `push(x)` (`[X Y Z K M N]`, a function of the state) added to `tau` in every stage:
-    /// the contact response. A plant without a vehicle has no contacts.
+    /// `push.wrench(x)` added to `tau` in every stage and `push.settle(x)` told the state
+    /// after each substep: the contact response. A plant without a vehicle has no contacts.
     fn step_pushed(
         &mut self,
         t: f64,
         h: f64,
         fins: PerPlane<Option<f64>>,
         substeps: u32,
-        push: &dyn Fn(&[f64]) -> [f64; 6],
+        push: &mut dyn Push,
     ) -> Result<(), ModelError> {
         let _ = (substeps, push);
         self.step(t, h, fins)
@@ -269,29 +286,30 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
         h: f64,
         fins: PerPlane<Option<f64>>,
         substeps: u32,
-        push: &dyn Fn(&[f64]) -> [f64; 6],
+        push: &mut dyn Push,
     ) -> Result<(), ModelError> {
         let u = self.command(fins, t);
         self.held = (fins, t);
         self.overrides.clear();
-        let (vehicle, current, m_inv) = (&self.vehicle, self.current, self.m_inv);
-        // M nu_dot = tau + tau_contact + ...: nu_dot gains M^-1 tau_contact (Fossen 2021,
-        // Eq. 6.1 with the contact as an external force).
-        let f = |_t: f64, x: &V::State| {
-            let mut xd = vehicle.xdot(x, &u, &current)?;
-            let tau = nalgebra::Vector6::from(push(x.as_slice()));
-            let a = m_inv * tau;
-            for (d, a) in xd.as_mut_slice()[..6].iter_mut().zip(a.iter()) {
-                *d += a;
-            }
-            Ok(xd)
-        };
+        let (current, m_inv) = (self.current, self.m_inv);
         let n = substeps.max(1);
         let hs = h / f64::from(n);
         for k in 0..n {
+            let (vehicle, wrench) = (&self.vehicle, &*push);
+            // M nu_dot = tau + tau_contact + ...: nu_dot gains M^-1 tau_contact (Fossen
+            // 2021, Eq. 6.1 with the contact as an external force).
+            let f = |_t: f64, x: &V::State| {
+                let mut xd = vehicle.xdot(x, &u, &current)?;
+                let a = m_inv * nalgebra::Vector6::from(wrench.wrench(x.as_slice()));
+                for (d, a) in xd.as_mut_slice()[..6].iter_mut().zip(a.iter()) {
+                    *d += a;
+                }
+                Ok(xd)
+            };
             self.x = self
                 .stepper
                 .advance(f, t + f64::from(k) * hs, &self.x, hs)?;
+            push.settle(self.x.as_slice());
         }
         if self.currents.varies() {
             self.currents.advance(h);

@@ -5,6 +5,7 @@
 #![allow(missing_docs, reason = "tests")]
 
 mod bad_input;
+mod contact;
 mod environment;
 mod missions;
 mod paper;

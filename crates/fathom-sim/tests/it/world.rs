@@ -19,7 +19,8 @@ fn a_dive_into_a_flat_seabed_touches_it_when_the_hull_reaches_it() {
     let (outcome, mem) = run(&scene_text(&dive(
         10.0,
         200.0,
-        &format!("[world]\nseabed = {{ depth = {depth} }}"),
+        // Recorded, not pushed back: this is the event's timing on the exact hull.
+        &format!("[world]\non_collision = \"record\"\nseabed = {{ depth = {depth} }}"),
     )));
     let m = &outcome.metrics[0];
     let contact = m
