@@ -12,6 +12,18 @@ use fathom_sim::{Run, Scenario, SimError};
 /// The BlueROV2 from `z0` at surge `u0`, no thrust, in water of density `rho`, for
 /// `duration` s at the step `h`, with `world` (TOML of the `[world]` table's content).
 fn rov(rho: f64, z0: f64, u0: f64, duration: f64, h: f64, world: &str) -> Scenario {
+    Scenario::build(&rov_scene(rho, z0, u0, duration, h, world)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The scene of [`rov`], parsed.
+fn rov_scene(
+    rho: f64,
+    z0: f64,
+    u0: f64,
+    duration: f64,
+    h: f64,
+    world: &str,
+) -> fathom_scene::Scene {
     let text = format!(
         r#"
 name = "contact"
@@ -35,10 +47,9 @@ steering = {{ kind = "open-loop", times = [0.0], values = [0.0] }}
 {world}
 "#
     );
-    let scene = fathom_scene::SceneSource::new(crate::repo().join("contact.toml"), text)
+    fathom_scene::SceneSource::new(crate::repo().join("contact.toml"), text)
         .parse_with_files(|p| std::fs::read_to_string(p))
-        .unwrap_or_else(|e| panic!("{e}"));
-    Scenario::build(&scene).unwrap_or_else(|e| panic!("{e}"))
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The BlueROV2 box: half length and half height (m), from the vehicle file.
@@ -357,21 +368,13 @@ fn a_contact_that_stops_the_nps_auv_ends_the_run_at_its_surge_limit() {
 
 #[test]
 fn a_stiffness_too_high_for_the_step_names_the_largest() {
-    let text = std::fs::read_to_string(crate::repo().join("vehicles/bluerov2_heavy.toml"))
-        .expect("vehicle file");
-    assert!(text.contains("mass = 13.5"));
-    let scene = |k: f64| {
+    // The 13.5 kg BlueROV2 at 0.01 s: 1e6 N/m per point is resolved by substeps, 1e9 is not.
+    let stiff = |k: f64| {
         let world = format!("contact = {{ stiffness = {k:e} }}\nseabed = {{ depth = 30.0 }}");
-        std::panic::catch_unwind(|| rov(1000.0, 3.0, 0.0, 1.0, 0.01, &world)).is_ok()
+        Scenario::build(&rov_scene(1000.0, 3.0, 0.0, 1.0, 0.01, &world))
     };
-    assert!(scene(1e6), "1e6 N/m is resolved at 0.01 s");
-    let text = format!(
-        "name = \"stiff\"\n[vehicle]\nmodel = \"file\"\nfile = \"vehicles/bluerov2_heavy.toml\"\ninitial = {{ z = 3.0 }}\n[plant]\nkind = \"nonlinear\"\nmodel = \"jacobian\"\nspeed = 0.05\npropeller_rpm = 0.0\n[simulation]\nduration = 1.0\nstep = 0.01\n[[controller]]\nname = \"free\"\nsteering = {{ kind = \"open-loop\", times = [0.0], values = [0.0] }}\n[world]\ncontact = {{ stiffness = 1e9 }}\nseabed = {{ depth = 30.0 }}\n"
-    );
-    let parsed = fathom_scene::SceneSource::new(crate::repo().join("stiff.toml"), text)
-        .parse_with_files(|p| std::fs::read_to_string(p))
-        .expect("scene");
-    let Err(SimError::Scene { key, message }) = Scenario::build(&parsed) else {
+    assert!(stiff(1e6).is_ok());
+    let Err(SimError::Scene { key, message }) = stiff(1e9) else {
         panic!("a scene error");
     };
     assert_eq!(key, "world.contact.stiffness");
