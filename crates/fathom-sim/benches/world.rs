@@ -1,6 +1,8 @@
 //! What the world costs per integration step (`cargo bench -p fathom-sim --bench world`):
 //! pose sync, the contact check and three rays (an altimeter and a two-beam sonar, all due
-//! every step). Figures: `docs/PERFORMANCE.md`.
+//! every step); and a step in contact: the BlueROV2 resting on the seabed, its contact
+//! wrench alone and whole runner steps (each divided into substeps while in contact).
+//! Figures: `docs/PERFORMANCE.md`.
 
 #![allow(missing_docs, reason = "criterion macros")]
 
@@ -105,5 +107,63 @@ fn benches(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(world_bench, benches);
+/// The BlueROV2 (vehicle file) resting on a flat seabed, pressed by its net weight.
+const RESTING: &str = r#"
+name = "resting"
+[vehicle]
+model = "file"
+file = "vehicles/bluerov2_heavy.toml"
+params = { rho = 900.0 }
+initial = { z = 4.8731 }
+[plant]
+kind = "nonlinear"
+speed = 0.05
+propeller_rpm = 0.0
+[simulation]
+duration = 1000.0
+step = 0.01
+[[controller]]
+name = "free"
+steering = { kind = "open-loop", times = [0.0], values = [0.0] }
+[world]
+seabed = { depth = 5.0 }
+"#;
+
+fn contact_benches(c: &mut Criterion) {
+    use fathom_sim::hull::HullParts;
+    let root = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+    let scene = SceneSource::new(root.join("resting.toml"), RESTING)
+        .parse_with_files(|p| std::fs::read_to_string(p))
+        .expect("scene");
+    let sc = fathom_sim::Scenario::build(&scene).expect("scenario");
+    let mut run = fathom_sim::Run::new(&sc, 0).expect("run");
+    // Settle first, so every step below is in resting contact.
+    while run.t() < 20.0 {
+        run.step(&mut []).expect("step");
+    }
+    let mut world =
+        World::new(scene.world.as_ref().expect("world"), sc.hull.parts()).expect("world");
+    let mp = sc.vehicle.mass_properties();
+    world
+        .respond(sc.hull.contact_points(), mp.mass, mp.g, 0.01)
+        .expect("respond");
+    let response = world.response().expect("response");
+    let x = run.state().to_vec();
+    println!(
+        "contact: {} points, {} substeps per 0.01 s step in contact; wrench at rest {:?}",
+        sc.hull.contact_points().len(),
+        response.substeps,
+        response.wrench(&x)
+    );
+    let mut g = c.benchmark_group("contact");
+    g.bench_function("wrench_resting", |b| {
+        b.iter(|| black_box(response.wrench(black_box(&x))))
+    });
+    g.bench_function("run_step_resting", |b| {
+        b.iter(|| run.step(&mut []).expect("step"))
+    });
+    g.finish();
+}
+
+criterion_group!(world_bench, benches, contact_benches);
 criterion_main!(world_bench);
