@@ -562,7 +562,10 @@ fn contact(key: &str, c: &crate::ContactSpec) -> Check {
         match v {
             Some(v) if !(v.is_finite() && (lo..=hi).contains(&v)) => Err((
                 format!("{key}.{name}"),
-                format!("{what} must be in [{lo}, {hi:e}], got {v}"),
+                match hi >= 1e5 {
+                    true => format!("{what} must be in [{lo}, {hi:e}], got {v}"),
+                    false => format!("{what} must be in [{lo}, {hi}], got {v}"),
+                },
             )),
             _ => Ok(()),
         }
