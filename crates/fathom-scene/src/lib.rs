@@ -18,6 +18,7 @@ mod error;
 mod finite;
 mod locate;
 mod schema;
+mod table;
 mod tagged;
 mod validate;
 

@@ -16,25 +16,28 @@ pub struct Scene {
     #[serde(default)]
     pub description: String,
     /// The vehicle.
+    #[serde(deserialize_with = "crate::table::one")]
     pub vehicle: VehicleSpec,
     /// What is simulated: the nonlinear vehicle or a linear plane model.
+    #[serde(deserialize_with = "crate::table::one")]
     pub plant: PlantSpec,
     /// Duration, steps, integrator and control rate.
+    #[serde(deserialize_with = "crate::table::one")]
     pub simulation: SimulationSpec,
     /// Reference trajectories per plane.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::table::one")]
     pub reference: ReferenceSpec,
     /// Disturbances, parametric uncertainty and currents.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::table::one")]
     pub environment: EnvironmentSpec,
     /// Controller sets; each is simulated on its own and recorded under its name.
-    #[serde(rename = "controller")]
+    #[serde(rename = "controller", deserialize_with = "crate::table::many")]
     pub controllers: Vec<ControllerSet>,
     /// Output files and rates.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::table::one")]
     pub output: OutputSpec,
     /// Seabed, obstacles and range sensors (nonlinear plant).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::table::opt")]
     pub world: Option<WorldSpec>,
 }
 
@@ -93,7 +96,7 @@ pub struct VehicleSpec {
     #[serde(default)]
     pub params: BTreeMap<String, f64>,
     /// Initial state; unset components come from the trim at `plant.speed`.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::table::one")]
     pub initial: InitialState,
     /// For `model = "file"`: the vehicle file, relative to the scene (default: the shipped
     /// `vehicles/bluerov2_heavy.toml`).
@@ -381,10 +384,13 @@ impl Reference {
 #[serde(deny_unknown_fields)]
 pub struct EnvironmentSpec {
     /// Sinusoidal matched disturbance `amplitude sin(omega t)` (an equivalent fin angle).
+    #[serde(default, deserialize_with = "crate::table::opt")]
     pub disturbance: Option<Disturbance>,
     /// Parametric uncertainty of the hydrodynamic parameters.
+    #[serde(default, deserialize_with = "crate::table::opt")]
     pub uncertainty: Option<Uncertainty>,
     /// Constant ocean current (nonlinear plant).
+    #[serde(default, deserialize_with = "crate::table::opt")]
     pub current: Option<CurrentSpec>,
 }
 
@@ -561,6 +567,7 @@ pub struct PidSpec {
     pub ki: Option<f64>,
     pub kd: Option<f64>,
     /// PID gains designed on the nominal linear model instead of given.
+    #[serde(default, deserialize_with = "crate::table::opt")]
     pub tune: Option<PidTune>,
     #[serde(default = "default_derivative_filter")]
     pub derivative_filter: f64,
@@ -675,6 +682,7 @@ pub struct ControllerSet {
     pub schedule: BTreeMap<String, Schedule>,
     /// Station keeping: a PID per degree of freedom on the position and heading, giving a
     /// body wrench that the vehicle's thrust allocation turns into thruster commands.
+    #[serde(default, deserialize_with = "crate::table::opt")]
     pub station: Option<StationSpec>,
 }
 
@@ -838,15 +846,16 @@ pub struct WorldSpec {
     #[serde(default)]
     pub on_collision: CollisionAction,
     /// How contacts push back (for `respond`): stiffness, restitution, friction.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::table::one")]
     pub contact: ContactSpec,
     /// The seabed: flat, or a depth grid.
+    #[serde(default, deserialize_with = "crate::table::opt")]
     pub seabed: Option<SeabedSpec>,
     /// Obstacles.
     #[serde(default, rename = "obstacle")]
     pub obstacles: Vec<ObstacleSpec>,
     /// Range sensors on the vehicle.
-    #[serde(default, rename = "sensor")]
+    #[serde(default, rename = "sensor", deserialize_with = "crate::table::many")]
     pub sensors: Vec<SensorSpec>,
 }
 
@@ -877,7 +886,7 @@ pub struct SeabedSpec {
     #[serde(default = "default_subdivide")]
     pub subdivide: usize,
     /// The seabed's contact, over `[world.contact]`.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::table::one")]
     pub contact: ContactSpec,
 }
 
@@ -937,7 +946,11 @@ impl<'de> Deserialize<'de> for ObstacleSpec {
             name: t.take("name", || None)?,
             position: t.take("position", || None)?,
             attitude_deg: t.take("attitude_deg", || Some([0.0; 3]))?,
-            contact: t.take("contact", || Some(ContactSpec::default()))?,
+            contact: t
+                .take("contact", || {
+                    Some(crate::table::Table(ContactSpec::default()))
+                })?
+                .0,
             shape: t.kind("shape", None, "obstacle")?,
         })
     }
