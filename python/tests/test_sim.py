@@ -44,10 +44,12 @@ def assert_same_columns(got, expected):
 
 @pytest.mark.parametrize(
     "scene", ["scenes/demo.toml", "scenes/missions/otter_heading.toml",
-              "scenes/paper/steering_nominal.toml"])
+              "scenes/paper/steering_nominal.toml", "scenes/missions/bluerov2_landing.toml"])
 def test_run_equals_the_cli_bit_for_bit(fathom_bin, root, tmp_path, scene):
     expected = cli_run(fathom_bin, root, root / scene, tmp_path, "--duration", "30")
     result = fathom.run(root / scene, duration=30)
+    if "landing" in scene:  # a responding world: the contact wrench is a column too
+        assert np.min(result.signals["contact_Z"]) < -100.0
     assert result.ok and result.metrics["complete"]
     assert_same_columns(result.signals, expected)
     import json
