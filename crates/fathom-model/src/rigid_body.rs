@@ -77,3 +77,49 @@ pub fn c_rb_from_cg(
         .copy_from(&(-skew(&(i_g * nu_2))));
     h.transpose() * c_cg * h
 }
+
+/// The product `C_RB(nu_2) v` of [`c_rb_from_cg`] with a vector, without forming the matrix.
+///
+/// # Model
+/// With `H(r) = [I S(r)^T; 0 I]`: `H v = [v_1 + v_2 x r; v_2]`, the CG form
+/// `[m S(nu_2); -S(I_g nu_2)]` applied to it gives `w = [m nu_2 x (H v)_1; -(I_g nu_2) x v_2]`,
+/// and `H^T w = [w_1; r x w_1 + w_2]`: about 40 flops instead of the two 6x6 products
+/// (equal to `c_rb_from_cg(..) * v` up to round-off; tested).
+///
+/// # Source
+/// \[Fossen2021\] Eq. 3.63 and 3.29 (the transformation `H(r_bg)`); MSS `spheroid.m`.
+pub fn c_rb_times_from_cg(
+    m: f64,
+    r_bg: &Vector3<f64>,
+    i_g: &Matrix3<f64>,
+    nu_2: &Vector3<f64>,
+    v: &nalgebra::Vector6<f64>,
+) -> nalgebra::Vector6<f64> {
+    let v1 = Vector3::new(v[0], v[1], v[2]);
+    let v2 = Vector3::new(v[3], v[4], v[5]);
+    let hv1 = v1 + v2.cross(r_bg);
+    let w1 = m * nu_2.cross(&hv1);
+    let w2 = -(i_g * nu_2).cross(&v2);
+    let top = w1;
+    let bottom = r_bg.cross(&w1) + w2;
+    nalgebra::Vector6::new(top.x, top.y, top.z, bottom.x, bottom.y, bottom.z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn c_rb_times_is_the_matrix_times_the_vector() {
+        let (m, r) = (31.9, Vector3::new(0.01, -0.02, 0.02));
+        let i_g = Matrix3::new(0.2, 0.01, 0.0, 0.01, 3.4, 0.02, 0.0, 0.02, 3.5);
+        let nu_2 = Vector3::new(0.1, -0.3, 0.25);
+        let v = nalgebra::Vector6::new(1.4, -0.2, 0.1, 0.1, -0.3, 0.25);
+        let full = c_rb_from_cg(m, &r, &i_g, &nu_2) * v;
+        let fast = c_rb_times_from_cg(m, &r, &i_g, &nu_2, &v);
+        assert!(
+            (full - fast).norm() < 1e-13 * full.norm().max(1.0),
+            "{full} vs {fast}"
+        );
+    }
+}

@@ -16,7 +16,7 @@ use crate::damping::{DampingTimeConstants, linear_damping};
 use crate::kinematics::{EulerTrig, eta_dot_trig};
 use crate::lift_drag::force_lift_drag;
 use crate::restoring::{g_eta_trig, gravity_wgs84};
-use crate::rigid_body::{c_rb_from_cg, m_rb_from_cg};
+use crate::rigid_body::{c_rb_from_cg, c_rb_times_from_cg, m_rb_from_cg};
 use crate::vehicle::{check_finite, require_positive};
 use crate::{Current, Eta, ModelError, Nu, Vehicle};
 
@@ -349,6 +349,26 @@ impl Remus100 {
             &self.i_g,
             &nu.fixed_rows::<3>(3).into(),
         );
+        c_rb + self.c_a_without_munk(nu_r)
+    }
+
+    /// `C(nu, nu_r) nu_r` of [`Remus100::coriolis`], with `C_RB` applied through
+    /// [`c_rb_times_from_cg`] instead of formed (the model's hot path; equal up to
+    /// round-off).
+    pub fn coriolis_times(&self, nu: &Vector6<f64>, nu_r: &Vector6<f64>) -> Vector6<f64> {
+        let c_rb = c_rb_times_from_cg(
+            self.mass,
+            &self.params.r_bg(),
+            &self.i_g,
+            &nu.fixed_rows::<3>(3).into(),
+            nu_r,
+        );
+        c_rb + self.c_a_without_munk(nu_r) * nu_r
+    }
+
+    /// `C_A(nu_r)` with the entries MSS `remus100.m` zeroes (the Munk moments, since only
+    /// linear damping is used).
+    fn c_a_without_munk(&self, nu_r: &Vector6<f64>) -> Matrix6<f64> {
         let mut c_a = c_a(&self.m_a, nu_r);
         for (i, j) in [
             (4, 2),
@@ -362,7 +382,7 @@ impl Remus100 {
         ] {
             c_a[(i, j)] = 0.0;
         }
-        c_rb + c_a
+        c_a
     }
 
     /// Propeller thrust and roll moment `(X_prop, K_prop)` (N, N m) for `n_p` in rev/s.
@@ -451,9 +471,10 @@ impl Vehicle for Remus100 {
 
         let (x_prop, k_prop) = self.propeller(n_p, speed);
 
-        // Coriolis and damping.
-        let c = self.coriolis(&nu_v, &nu_r);
-        let mut d = self.d_linear;
+        // Coriolis and damping: C(nu, nu_r) nu_r and the diagonal D nu_r, without forming
+        // 6x6 products (the terms of MSS remus100.m, to round-off).
+        let c_nu_r = self.coriolis_times(&nu_v, &nu_r);
+        let mut d = self.d_linear.diagonal();
         let u_g_arg = if self.corrections.speed_over_ground_squared {
             nu.u().powi(2) + nu.v().powi(2)
         } else {
@@ -469,7 +490,7 @@ impl Vehicle for Remus100 {
             });
         }
         let u_g = u_g_arg.sqrt();
-        d[(0, 0)] *= (-3.0 * u_g).exp();
+        d[0] *= (-3.0 * u_g).exp();
 
         let tau_liftdrag = force_lift_drag(
             p.diameter,
@@ -513,7 +534,7 @@ impl Vehicle for Remus100 {
         );
 
         // M nu_r_dot + C nu_r + D nu_r + g = tau + tau_liftdrag + tau_crossflow
-        let rhs = tau + tau_liftdrag + tau_crossflow - c * nu_r - d * nu_r - g;
+        let rhs = tau + tau_liftdrag + tau_crossflow - c_nu_r - d.component_mul(&nu_r) - g;
         let nu_dot = nu_c_dot + self.m_inv * rhs;
         let eta_dot = eta_dot_trig(&trig, &nu)?;
         let mut xdot = Remus100State::zeros();
