@@ -4,6 +4,7 @@
 
 mod eval;
 mod linearize;
+mod props;
 mod run;
 mod sweep;
 mod world;
