@@ -59,9 +59,12 @@ def bench_step(scene, n=20_000):
             sim.step({"steering": 0.05})
 
     sim = fathom.Sim(scene)
-    inside = best(in_one_call) / n
-    plain = best(one_by_one) / n
-    commanded = best(one_by_one_commanded) / n
+    # Interleaved rounds, the best of each: the machine's other load only slows a round.
+    inside = plain = commanded = float("inf")
+    for _ in range(10):
+        inside = min(inside, best(in_one_call, repeat=1) / n)
+        plain = min(plain, best(one_by_one, repeat=1) / n)
+        commanded = min(commanded, best(one_by_one_commanded, repeat=1) / n)
     return inside, plain - inside, commanded - inside
 
 
