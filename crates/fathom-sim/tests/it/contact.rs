@@ -144,9 +144,7 @@ fn a_heavy_vehicle_comes_to_rest_on_the_flat_seabed() {
 
 #[test]
 fn a_heavy_vehicle_comes_to_rest_on_the_grid_seabed() {
-    settles_on(
-        "seabed = { depths = [[5.0, 5.0, 5.0], [5.0, 5.0, 5.0], [5.0, 5.0, 5.0]], x0 = -20.0, y0 = -20.0, dx = 20.0, dy = 20.0 }",
-    );
+    settles_on(FLAT_GRID);
 }
 
 /// The BlueROV2's top speed ahead (m/s): its four vectored thrusters at 40 N each give
@@ -242,16 +240,18 @@ fn halving_the_step_changes_the_rebound_by_less_than_two_percent() {
     }
 }
 
+/// A flat grid seabed at 5 m, wide enough for the tests' travel.
+const FLAT_GRID: &str = "seabed = { depths = [[5.0, 5.0, 5.0], [5.0, 5.0, 5.0], [5.0, 5.0, 5.0]], x0 = -20.0, y0 = -20.0, dx = 20.0, dy = 20.0 }";
+
 #[test]
 fn sliding_under_thrust_friction_is_coulomb() {
-    let sc = rov(
-        900.0,
-        4.85,
-        0.0,
-        20.0,
-        0.01,
-        "seabed = { depth = 5.0 }\ncontact = { friction = 0.4 }",
-    );
+    slides_with_coulomb_friction("seabed = { depth = 5.0 }");
+    slides_with_coulomb_friction(FLAT_GRID);
+}
+
+fn slides_with_coulomb_friction(seabed: &str) {
+    let world = format!("{seabed}\ncontact = {{ friction = 0.4 }}");
+    let sc = rov(900.0, 4.85, 0.0, 20.0, 0.01, &world);
     let AnyVehicle::File(v) = &sc.vehicle else {
         panic!("a file vehicle");
     };
@@ -300,17 +300,21 @@ fn without_thrust_energy_never_increases_across_a_contact() {
     // wall (neutrally buoyant): the energy at each step without a point touching is at
     // most what it was at the last such step (across a contact, and outside one where only
     // drag acts).
-    let cases = [
+    let neutral = 13.5 / 0.0134;
+    let mut cases = vec![
         rov(900.0, 4.8, 0.4, 10.0, 0.01, "seabed = { depth = 5.0 }"),
-        rov(
-            13.5 / 0.0134,
+        rov(900.0, 4.8, 0.4, 10.0, 0.01, FLAT_GRID),
+    ];
+    for shape in ["box", "sphere", "cylinder", "capsule"] {
+        cases.push(rov(
+            neutral,
             3.0,
             top_speed(),
             0.2,
             0.001,
-            &obstacle_ahead("box", 0.8),
-        ),
-    ];
+            &obstacle_ahead(shape, 0.8),
+        ));
+    }
     for sc in &cases {
         let tr = trace(sc, |_| {});
         let mut last: Option<f64> = None;
