@@ -55,9 +55,7 @@ pub struct ContactLaw {
 impl ContactLaw {
     /// The law of `spec` for a vehicle of mass `mass` (kg) under gravity `g` (m/s^2).
     pub fn new(spec: &ContactSpec, mass: f64, g: f64) -> Self {
-        let stiffness = spec
-            .stiffness
-            .unwrap_or(mass * g / DEFAULT_PENETRATION_SCALE);
+        let stiffness = Self::stiffness_of(spec, mass, g);
         let restitution = spec.restitution.unwrap_or(DEFAULT_RESTITUTION);
         Self {
             stiffness,
@@ -67,6 +65,13 @@ impl ContactLaw {
             slip_speed: spec.slip_speed.unwrap_or(DEFAULT_SLIP_SPEED),
             max_damping: 2.0 * (stiffness * mass).sqrt(),
         }
+    }
+
+    /// The stiffness per contact point `spec` gives (N/m): its own, or the vehicle's weight
+    /// over [`DEFAULT_PENETRATION_SCALE`].
+    pub fn stiffness_of(spec: &ContactSpec, mass: f64, g: f64) -> f64 {
+        spec.stiffness
+            .unwrap_or(mass * g / DEFAULT_PENETRATION_SCALE)
     }
 
     /// The normal force (N, >= 0) at penetration `delta` (m), rate `delta_dot` (m/s) of a
@@ -279,6 +284,23 @@ pub const MAX_SUBSTEPS: u32 = 1000;
 /// Substeps per contact time `sqrt(m / (k n))`, `n` a quarter of the contact points.
 const STEPS_PER_CONTACT_TIME: f64 = 20.0;
 
+/// The substeps a step `h` (s) needs while in contact at the stiffness `k` (N/m per point)
+/// for a vehicle of mass `mass` (kg) with `points` contact points:
+/// `ceil(20 h / sqrt(m / (k n)))`, `n` a quarter of the points; an error naming the largest
+/// stiffness for the step beyond [`MAX_SUBSTEPS`].
+pub(crate) fn substeps(k: f64, mass: f64, points: usize, h: f64) -> Result<u32, String> {
+    let n = (points as f64 / 4.0).max(1.0);
+    let t_c = (mass / (k * n)).sqrt();
+    let need = (STEPS_PER_CONTACT_TIME * h / t_c).ceil();
+    if need > f64::from(MAX_SUBSTEPS) {
+        let k_max = mass * (f64::from(MAX_SUBSTEPS) / (STEPS_PER_CONTACT_TIME * h)).powi(2) / n;
+        return Err(format!(
+            "a stiffness of {k:.4e} N/m is too high for the step of {h} s: at most {k_max:.4e} N/m ({MAX_SUBSTEPS} substeps while in contact), or a shorter step"
+        ));
+    }
+    Ok(need as u32)
+}
+
 /// One contact point's force, for [`ContactResponse::forces`].
 struct PointForce {
     object: usize,
@@ -306,25 +328,11 @@ impl ContactResponse {
         h: f64,
     ) -> Result<Self, (usize, String)> {
         let radius = skin.iter().map(|p| p.length()).fold(0.0, f64::max);
-        let n = (skin.len() as f64 / 4.0).max(1.0);
-        let mut substeps = 1u32;
-        for (i, (_, _, law)) in objects.iter().enumerate() {
-            let t_c = (mass / (law.stiffness * n)).sqrt();
-            let need = (STEPS_PER_CONTACT_TIME * h / t_c).ceil();
-            if need > f64::from(MAX_SUBSTEPS) {
-                let k_max =
-                    mass * (f64::from(MAX_SUBSTEPS) / (STEPS_PER_CONTACT_TIME * h)).powi(2) / n;
-                return Err((
-                    i,
-                    format!(
-                        "a stiffness of {:.4e} N/m is too high for the step of {h} s: at most {k_max:.4e} N/m ({MAX_SUBSTEPS} substeps while in contact), or a shorter step",
-                        law.stiffness
-                    ),
-                ));
-            }
-            substeps = substeps.max(need as u32);
-        }
         let points = skin.len();
+        let mut most = 1u32;
+        for (i, (_, _, law)) in objects.iter().enumerate() {
+            most = most.max(substeps(law.stiffness, mass, points, h).map_err(|m| (i, m))?);
+        }
         Ok(Self {
             skin,
             radius,
@@ -338,7 +346,7 @@ impl ContactResponse {
                     touching: false,
                 })
                 .collect(),
-            substeps,
+            substeps: most,
             latest: ContactSample::default(),
             began: Vec::new(),
         })

@@ -39,7 +39,7 @@ use rapier3d_f64::prelude::{
 };
 
 use crate::SimError;
-use crate::contact::{ContactLaw, ContactResponse, Surface};
+use crate::contact::{ContactLaw, ContactResponse, Surface, substeps};
 use crate::environment::standard_normal;
 
 /// `eta = [x y z phi theta psi]` (NED, rad) as a rapier/parry pose: translation `[x y z]`,
@@ -197,16 +197,63 @@ pub fn seabed_grid(g: &Grid) -> (HeightField, Pose) {
 
 struct Object {
     name: String,
-    /// Its table in the scene (`world.seabed`, `world.obstacle[2]`), for errors.
-    key: String,
     bound: Bound,
     collider: ColliderHandle,
     touching: bool,
     /// What its contact points probe, and its contact law's keys (over the world's).
     surface: Surface,
-    contact: ContactSpec,
-    /// Its own table set `contact.stiffness` (for where an error points).
-    own_stiffness: bool,
+    contact: ObjectContact,
+}
+
+/// One object's contact law as the scene gives it: its own keys over `[world.contact]`,
+/// and the key an error about its stiffness points at.
+#[derive(Debug, Clone, Default)]
+pub struct ObjectContact {
+    /// The merged keys.
+    pub contact: ContactSpec,
+    /// `world.seabed.contact.stiffness` when the object sets it, else
+    /// `world.contact.stiffness`.
+    pub stiffness_key: String,
+}
+
+/// Each object's contact law, in the world's order (the seabed, then the obstacles).
+pub fn object_contacts(spec: &WorldSpec) -> Vec<ObjectContact> {
+    let seabed = spec
+        .seabed
+        .iter()
+        .map(|b| ("world.seabed".to_owned(), &b.contact));
+    let obstacles = spec
+        .obstacles
+        .iter()
+        .enumerate()
+        .map(|(i, o)| (format!("world.obstacle[{i}]"), &o.contact));
+    seabed
+        .chain(obstacles)
+        .map(|(table, own)| ObjectContact {
+            contact: own.over(&spec.contact),
+            stiffness_key: match own.stiffness {
+                Some(_) => format!("{table}.contact.stiffness"),
+                None => "world.contact.stiffness".to_owned(),
+            },
+        })
+        .collect()
+}
+
+/// Refuse a contact law the step `h` (s) cannot resolve, for a vehicle of mass `mass` (kg)
+/// under gravity `g` whose hull has `points` contact points: the check of
+/// [`World::respond`], without building the world.
+pub fn check_contact(
+    spec: &WorldSpec,
+    points: usize,
+    mass: f64,
+    g: f64,
+    h: f64,
+) -> Result<(), SimError> {
+    for c in object_contacts(spec) {
+        let k = ContactLaw::stiffness_of(&c.contact, mass, g);
+        substeps(k, mass, points, h).map_err(|m| world_err(c.stiffness_key, m))?;
+    }
+    Ok(())
 }
 
 /// A contact that began: the vehicle touched `object`.
@@ -356,7 +403,7 @@ impl Builder {
         }
     }
 
-    fn add(&mut self, name: &str, key: String, shape: SharedShape, pose: Pose, bound: Bound) {
+    fn add(&mut self, name: &str, shape: SharedShape, pose: Pose, bound: Bound) {
         let surface = match &bound {
             Bound::Flat(depth) => Surface::Flat(*depth),
             Bound::Grid(g) => Surface::Grid(g.clone()),
@@ -373,13 +420,11 @@ impl Builder {
         );
         self.objects.push(Object {
             name: name.to_owned(),
-            key,
             bound,
             collider,
             touching: false,
             surface,
-            contact: ContactSpec::default(),
-            own_stiffness: false,
+            contact: ObjectContact::default(),
         });
     }
 
@@ -389,13 +434,7 @@ impl Builder {
             // Outward normal up (-z), through the point at the seabed depth.
             let pose = Pose::from_translation(Vector::new(0.0, 0.0, depth));
             let shape = SharedShape::new(HalfSpace::new(Vector::new(0.0, 0.0, -1.0)));
-            self.add(
-                "seabed",
-                "world.seabed".into(),
-                shape,
-                pose,
-                Bound::Flat(depth),
-            );
+            self.add("seabed", shape, pose, Bound::Flat(depth));
             let h = 1000.0;
             let square = vec![
                 [-h, -h, depth],
@@ -425,19 +464,12 @@ impl Builder {
         self.geometry
             .meshes
             .push(("seabed".into(), mesh_of(&v, &t, &pose)));
-        let key = "world.seabed".into();
-        self.add(
-            "seabed",
-            key,
-            SharedShape::new(field),
-            pose,
-            Bound::Grid(grid),
-        );
+        self.add("seabed", SharedShape::new(field), pose, Bound::Grid(grid));
         Ok(())
     }
 
     /// An obstacle at its pose.
-    fn obstacle(&mut self, i: usize, o: &ObstacleSpec) {
+    fn obstacle(&mut self, o: &ObstacleSpec) {
         let [roll, pitch, yaw] = o.attitude_deg.map(f64::to_radians);
         let [x, y, z] = o.position;
         let pose = ned_pose(&[x, y, z, roll, pitch, yaw]);
@@ -445,7 +477,7 @@ impl Builder {
         let at = pose * local;
         let bound = Bound::Box(shape.compute_aabb(&at));
         self.geometry.meshes.push((o.name.clone(), mesh));
-        self.add(&o.name, format!("world.obstacle[{i}]"), shape, at, bound);
+        self.add(&o.name, shape, at, bound);
     }
 }
 
@@ -516,17 +548,13 @@ impl World {
         let mut b = Builder::new();
         if let Some(seabed) = &spec.seabed {
             b.seabed(seabed)?;
-            if let Some(o) = b.objects.last_mut() {
-                o.contact = seabed.contact.over(&spec.contact);
-                o.own_stiffness = seabed.contact.stiffness.is_some();
-            }
         }
-        for (i, o) in spec.obstacles.iter().enumerate() {
-            b.obstacle(i, o);
-            if let Some(last) = b.objects.last_mut() {
-                last.contact = o.contact.over(&spec.contact);
-                last.own_stiffness = o.contact.stiffness.is_some();
-            }
+        for o in &spec.obstacles {
+            b.obstacle(o);
+        }
+        // One object per seabed and obstacle, in the same order.
+        for (o, c) in b.objects.iter_mut().zip(object_contacts(spec)) {
+            o.contact = c;
         }
         let Builder {
             mut bodies,
@@ -597,18 +625,12 @@ impl World {
             .objects
             .iter()
             .map(|o| {
-                let law = ContactLaw::new(&o.contact, mass, g);
+                let law = ContactLaw::new(&o.contact.contact, mass, g);
                 (o.surface.clone(), o.bound.clone(), law)
             })
             .collect();
         let response = ContactResponse::new(skin, mass, objects, h).map_err(|(i, message)| {
-            let o = &self.objects[i];
-            let key = if o.own_stiffness {
-                format!("{}.contact.stiffness", o.key)
-            } else {
-                "world.contact.stiffness".to_owned()
-            };
-            world_err(key, message)
+            world_err(self.objects[i].contact.stiffness_key.clone(), message)
         })?;
         self.response = Some(response);
         Ok(())

@@ -122,12 +122,16 @@ fn world_of(sc: &Scenario, plant: &dyn PlantSim) -> Result<Option<World>, SimErr
     Ok(Some(world))
 }
 
-/// Design every controller of the scenario once, and set up its world, so that a design
-/// or a contact law that cannot be made is an error of the scenario (naming its key), not
-/// of a run.
+/// Design every controller of the scenario once, and check its contact laws, so that a
+/// design or a law that cannot be made is an error of the scenario (naming its key), not of
+/// a run.
 pub(crate) fn check_designs(sc: &Scenario) -> Result<(), SimError> {
-    if sc.scene.world.is_some() {
-        world_of(sc, initial::plant(sc)?.as_ref())?;
+    if let Some(w) = &sc.scene.world
+        && w.on_collision == fathom_scene::CollisionAction::Respond
+    {
+        let mp = sc.vehicle.mass_properties();
+        let points = sc.hull.contact_points().len();
+        crate::world::check_contact(w, points, mp.mass, mp.g, sc.scene.simulation.step)?;
     }
     let period = sc.scene.simulation.control_period();
     for (ci, set) in sc.scene.controllers.iter().enumerate() {

@@ -239,6 +239,22 @@ impl<V: BuiltIn> NonlinearSim<V> {
         u
     }
 
+    /// The command held over the step from `t`, which takes the step's overrides.
+    fn begin_step(&mut self, fins: PerPlane<Option<f64>>, t: f64) -> V::Command {
+        let u = self.command(fins, t);
+        self.held = (fins, t);
+        self.overrides.clear();
+        u
+    }
+
+    /// After the step `[t, t + h)`: the current at its end.
+    fn end_step(&mut self, t: f64, h: f64) {
+        if self.currents.varies() {
+            self.currents.advance(h);
+            self.current = self.currents.at(t + h);
+        }
+    }
+
     fn state_text(&self) -> String {
         V::STATE_NAMES
             .iter()
@@ -268,16 +284,11 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
         self.held = (fins, t);
     }
     fn step(&mut self, t: f64, h: f64, fins: PerPlane<Option<f64>>) -> Result<(), ModelError> {
-        let u = self.command(fins, t);
-        self.held = (fins, t);
-        self.overrides.clear();
+        let u = self.begin_step(fins, t);
         let (vehicle, current) = (&self.vehicle, self.current);
         let f = |_t: f64, x: &V::State| vehicle.xdot(x, &u, &current);
         self.x = self.stepper.advance(f, t, &self.x, h)?;
-        if self.currents.varies() {
-            self.currents.advance(h);
-            self.current = self.currents.at(t + h);
-        }
+        self.end_step(t, h);
         Ok(())
     }
     fn step_pushed(
@@ -288,9 +299,7 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
         substeps: u32,
         push: &mut dyn Push,
     ) -> Result<(), ModelError> {
-        let u = self.command(fins, t);
-        self.held = (fins, t);
-        self.overrides.clear();
+        let u = self.begin_step(fins, t);
         let (current, m_inv) = (self.current, self.m_inv);
         let n = substeps.max(1);
         let hs = h / f64::from(n);
@@ -311,10 +320,7 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
                 .advance(f, t + f64::from(k) * hs, &self.x, hs)?;
             push.settle(self.x.as_slice());
         }
-        if self.currents.varies() {
-            self.currents.advance(h);
-            self.current = self.currents.at(t + h);
-        }
+        self.end_step(t, h);
         Ok(())
     }
     fn vehicle(&self) -> Option<VehicleSample> {
