@@ -57,4 +57,6 @@ pub use vehicle::Vehicle;
 pub use vehicles::nps_auv2::{NpsAuv2, NpsAuv2Corrections, NpsAuv2Params};
 pub use vehicles::otter::{Otter, OtterCorrections, OtterParams};
 pub use vehicles::remus100::{Remus100, Remus100Corrections, Remus100Params};
-pub use vehicles::{AnyVehicle, BuiltIn, MassProperties, Physics, VehicleKind};
+pub use vehicles::{
+    AnyVehicle, BuiltIn, IntoSlot, MassProperties, Parameters, Physics, Slot, VehicleKind,
+};

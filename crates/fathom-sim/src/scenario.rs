@@ -10,14 +10,13 @@ use fathom_model::hull::Hull;
 use fathom_model::linearize::{LinearModel, linearize, trim};
 use fathom_model::vehicles::KindVisitor;
 pub use fathom_model::{AnyVehicle, BuiltIn};
+use fathom_model::{Parameters, Slot};
 use fathom_scene::{
     LinearModelKind, Plane, PlantKind, Scene, Uncertainty, UncertaintyPattern, VehicleSpec,
 };
 use nalgebra::{Matrix3, Vector3};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
-use serde::Serialize;
-use serde::de::DeserializeOwned;
 
 use crate::SimError;
 
@@ -98,21 +97,17 @@ fn scene_err(key: &str, message: impl Into<String>) -> SimError {
 /// The largest whole-number parameter (a count of strips, ...) a scene may set.
 const MAX_COUNT: f64 = 100_000.0;
 
-/// Apply `overrides` by field name to a parameter struct through its serde form.
-fn with_params<P: Serialize + DeserializeOwned>(
+/// Apply `overrides` by parameter name to a copy of `defaults`, through its typed slots.
+fn with_params<P: Parameters + Clone>(
     defaults: &P,
     overrides: &BTreeMap<String, f64>,
     vehicle: &str,
 ) -> Result<P, SimError> {
-    let mut value =
-        serde_json::to_value(defaults).map_err(|e| scene_err("vehicle.params", e.to_string()))?;
-    let obj = value
-        .as_object_mut()
-        .ok_or_else(|| scene_err("vehicle.params", "parameters are not a table"))?;
+    let mut params = defaults.clone();
     for (k, v) in overrides {
         let key = format!("vehicle.params.{k}");
-        match obj.get_mut(k) {
-            Some(slot) if slot.is_u64() => {
+        match params.slot(k) {
+            Some(Slot::Count(slot)) => {
                 // A count: cast from the float only inside a range a model can loop over.
                 if !(v.fract() == 0.0 && (1.0..=MAX_COUNT).contains(v)) {
                     return Err(scene_err(
@@ -120,16 +115,16 @@ fn with_params<P: Serialize + DeserializeOwned>(
                         format!("expected a whole number in 1..={MAX_COUNT}, got {v}"),
                     ));
                 }
-                *slot = serde_json::json!(*v as u64);
+                *slot = *v as usize;
             }
-            Some(slot) if slot.is_number() => {
+            Some(Slot::Real(slot)) => {
                 if !v.is_finite() {
                     return Err(scene_err(&key, "expected a finite number"));
                 }
-                *slot = serde_json::json!(v);
+                *slot = *v;
             }
-            _ => {
-                let names: Vec<&String> = obj.keys().collect();
+            None => {
+                let names = params.names();
                 let near = names
                     .iter()
                     .min_by_key(|n| levenshtein(n, k))
@@ -142,7 +137,7 @@ fn with_params<P: Serialize + DeserializeOwned>(
             }
         }
     }
-    serde_json::from_value(value).map_err(|e| scene_err("vehicle.params", e.to_string()))
+    Ok(params)
 }
 
 fn levenshtein(a: &str, b: &str) -> usize {
@@ -176,41 +171,76 @@ fn factor(u: &Uncertainty, rng: &mut ChaCha8Rng) -> f64 {
     }
 }
 
-/// Scale every SNAME coefficient (the fields whose name starts with a capital) by `1 + delta`,
-/// then the options: the vehicle's mass and inertia parameters, and BG.
+/// Scale every SNAME coefficient (the real parameters whose name starts with a capital) by
+/// `1 + delta`, then the options: the vehicle's mass and inertia parameters, and BG.
 ///
 /// `adverse`: every coefficient scaled by `1 - p` (weaker damping, restoring and fin
-/// forces alike); `random`: delta uniform in [-p, p], drawn per coefficient in name order
-/// from ChaCha8 seeded with `seed`; the options are drawn after the coefficients (so
-/// switching one on does not change the coefficients' draws), in the order mass, inertia,
-/// BG.
+/// forces alike); `random`: delta uniform in [-p, p], drawn per coefficient in the byte
+/// order of the names from ChaCha8 seeded with `seed`; the options are drawn after the
+/// coefficients (so switching one on does not change the coefficients' draws), in the
+/// order mass, inertia, BG.
 fn perturb<V: BuiltIn>(
     params: &V::Params,
     u: &Uncertainty,
 ) -> Result<(V::Params, BTreeMap<String, f64>), SimError> {
-    let key = "environment.uncertainty";
-    let mut value = serde_json::to_value(params).map_err(|e| scene_err(key, e.to_string()))?;
-    let obj = value
-        .as_object_mut()
-        .ok_or_else(|| scene_err(key, "the parameters are not a table"))?;
+    check_uncertainty::<V>(params, u)?;
+    let mut out = params.clone();
     let mut factors = BTreeMap::new();
     let mut rng = ChaCha8Rng::seed_from_u64(u.seed);
-    let mut scale =
-        |obj: &mut serde_json::Map<String, serde_json::Value>, name: &str, rng: &mut ChaCha8Rng| {
-            if let Some(x) = obj.get(name).and_then(serde_json::Value::as_f64) {
-                let f = factor(u, rng);
-                obj.insert(name.to_owned(), serde_json::json!(x * f));
-                factors.insert(name.to_owned(), f);
-            }
-        };
-    let coefficients: Vec<String> = obj
-        .keys()
-        .filter(|k| k.chars().next().is_some_and(|c| c.is_ascii_uppercase()))
-        .cloned()
+    let mut slots: BTreeMap<&'static str, &mut f64> = out
+        .slots()
+        .into_iter()
+        .filter_map(|(n, s)| match s {
+            Slot::Real(x) => Some((n, x)),
+            Slot::Count(_) => None,
+        })
         .collect();
-    if coefficients.is_empty() && !(u.mass || u.inertia || u.bg) {
+    let mut scale = |name: &'static str, slots: &mut BTreeMap<&'static str, &mut f64>| {
+        if let Some(x) = slots.get_mut(name) {
+            let f = factor(u, &mut rng);
+            **x *= f;
+            factors.insert(name.to_owned(), f);
+        }
+    };
+    let coefficients: Vec<&'static str> = slots
+        .keys()
+        .copied()
+        .filter(|n| is_coefficient(n))
+        .collect();
+    for n in coefficients {
+        scale(n, &mut slots);
+    }
+    let options = [
+        (u.mass, V::MASS_PARAMETERS),
+        (u.inertia, V::INERTIA_PARAMETERS),
+    ];
+    for n in options.iter().filter(|(on, _)| *on).flat_map(|(_, ns)| *ns) {
+        scale(n, &mut slots);
+    }
+    if u.bg {
+        let z_b = slots.get("z_b").map(|x| **x);
+        if let (Some(z_g), Some(z_b)) = (slots.get_mut("z_g"), z_b) {
+            let f = factor(u, &mut rng);
+            **z_g = z_b + f * (**z_g - z_b);
+            factors.insert("BG".into(), f);
+        }
+    }
+    Ok((out, factors))
+}
+
+/// An SNAME hydrodynamic coefficient (`X_uu`, `Y_v`, `N_r`, ...): its name starts with a
+/// capital.
+fn is_coefficient(name: &str) -> bool {
+    name.chars().next().is_some_and(|c| c.is_ascii_uppercase())
+}
+
+/// That the uncertainty's options exist for vehicle `V`, each refused at its key.
+fn check_uncertainty<V: BuiltIn>(params: &V::Params, u: &Uncertainty) -> Result<(), SimError> {
+    let mut params = params.clone();
+    let names = params.names();
+    if !(names.iter().any(|n| is_coefficient(n)) || u.mass || u.inertia || u.bg) {
         return Err(scene_err(
-            key,
+            "environment.uncertainty",
             format!(
                 "{} has no SNAME coefficient parameters for the uncertainty to scale (docs/VEHICLES.md): choose `mass`{}",
                 V::NAME,
@@ -222,9 +252,6 @@ fn perturb<V: BuiltIn>(
             ),
         ));
     }
-    for k in &coefficients {
-        scale(obj, k, &mut rng);
-    }
     if u.mass && V::MASS_PARAMETERS.is_empty() {
         return Err(scene_err(
             "environment.uncertainty.mass",
@@ -234,36 +261,19 @@ fn perturb<V: BuiltIn>(
             ),
         ));
     }
-    if u.mass {
-        for n in V::MASS_PARAMETERS {
-            scale(obj, n, &mut rng);
-        }
+    if u.inertia && V::INERTIA_PARAMETERS.is_empty() {
+        return Err(scene_err(
+            "environment.uncertainty.inertia",
+            format!("{}'s inertia follows from its mass: use `mass`", V::NAME),
+        ));
     }
-    if u.inertia {
-        if V::INERTIA_PARAMETERS.is_empty() {
-            return Err(scene_err(
-                "environment.uncertainty.inertia",
-                format!("{}'s inertia follows from its mass: use `mass`", V::NAME),
-            ));
-        }
-        for n in V::INERTIA_PARAMETERS {
-            scale(obj, n, &mut rng);
-        }
+    if u.bg && !(names.contains(&"z_g") && names.contains(&"z_b")) {
+        return Err(scene_err(
+            "environment.uncertainty.bg",
+            format!("{} has no z_g, z_b", V::NAME),
+        ));
     }
-    if u.bg {
-        let get = |k: &str| obj.get(k).and_then(serde_json::Value::as_f64);
-        let (Some(z_g), Some(z_b)) = (get("z_g"), get("z_b")) else {
-            return Err(scene_err(
-                "environment.uncertainty.bg",
-                format!("{} has no z_g, z_b", V::NAME),
-            ));
-        };
-        let f = factor(u, &mut rng);
-        obj.insert("z_g".into(), serde_json::json!(z_b + f * (z_g - z_b)));
-        factors.insert("BG".into(), f);
-    }
-    let out = serde_json::from_value(value).map_err(|e| scene_err(key, e.to_string()))?;
-    Ok((out, factors))
+    Ok(())
 }
 
 /// The 3-state plant of a linear model.

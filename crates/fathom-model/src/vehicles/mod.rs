@@ -10,9 +10,11 @@ pub mod file;
 pub mod nps_auv2;
 pub mod nps_auv2_analytic;
 pub mod otter;
+mod params;
 mod registry;
 pub mod remus100;
 
+pub use params::{IntoSlot, Parameters, Slot};
 pub use registry::{
     BuiltIn, KindVisitor, MAX_ACTUATORS, MassProperties, PaperModels, Physics, VehicleVisitor,
 };

@@ -7,6 +7,7 @@
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
+use super::params::parameters;
 use crate::actuator::{first_order_rate, sat};
 use crate::crossflow::{BlockStrips, CrossflowPitchSign, block_strips};
 use crate::current::CurrentFrame;
@@ -26,268 +27,270 @@ pub type NpsAuv2Command = SVector<f64, 5>;
 /// Index of the first actuator state (delta_r) in [`NpsAuv2State`].
 pub const ACTUATOR_OFFSET: usize = 12;
 
-/// Parameters of the NPS AUV II: geometry, mass, actuators and the nondimensional
-/// hydrodynamic derivatives (prime system, \[Fossen2021\] App. D.2, scaled by L and rho).
-///
-/// Every default is the value of MSS `npsauv.m`, which takes them from
-/// \[HealeyLienard1993\]. Scene files override any field by its name.
-#[expect(non_snake_case, reason = "SNAME notation")]
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct NpsAuv2Params {
-    /// Hull length L (m).
-    pub length: f64,
-    /// Acceleration of gravity g (m/s^2).
-    pub g: f64,
-    /// Weight W (N); the mass is W/g.
-    pub weight: f64,
-    /// Buoyancy B (N).
-    pub buoyancy: f64,
-    /// Water density rho (kg/m^3).
-    pub rho: f64,
-    /// Centre of gravity from CO, x_g (m).
-    pub x_g: f64,
-    /// Centre of gravity from CO, y_g (m).
-    pub y_g: f64,
-    /// Centre of gravity from CO, z_g (m).
-    pub z_g: f64,
-    /// Centre of buoyancy from CO, x_b (m).
-    pub x_b: f64,
-    /// Centre of buoyancy from CO, y_b (m).
-    pub y_b: f64,
-    /// Centre of buoyancy from CO, z_b (m).
-    pub z_b: f64,
-    /// Moment of inertia about x, I_x (kg m^2).
-    pub i_x: f64,
-    /// Moment of inertia about y, I_y (kg m^2).
-    pub i_y: f64,
-    /// Moment of inertia about z, I_z (kg m^2).
-    pub i_z: f64,
-    /// Product of inertia I_xy (kg m^2), entering I_g as -I_xy.
-    pub i_xy: f64,
-    /// Product of inertia I_yz (kg m^2).
-    pub i_yz: f64,
-    /// Product of inertia I_xz (kg m^2).
-    pub i_xz: f64,
-    /// Cross-flow drag coefficient in sway C_dy (-).
-    pub cd_y: f64,
-    /// Cross-flow drag coefficient in heave C_dz (-).
-    pub cd_z: f64,
-    /// Average height of the submerged body H_x (m).
-    pub hull_height: f64,
-    /// Average width of the submerged body B_x (m).
-    pub hull_width: f64,
-    /// Number of strip intervals of the cross-flow integral (11 stations for 10).
-    pub crossflow_intervals: usize,
-    /// Added to the cross-flow speed against 0/0 (m/s).
-    pub crossflow_eps: f64,
-    /// Propeller drag coefficient C_d0 in `X_prop = C_d0 (|eta| eta - 1)` (-).
-    pub prop_cd0: f64,
-    /// Propeller advance coefficient: `eta = prop_advance n_p / u` (m/rad).
-    pub prop_advance: f64,
-    /// Propeller thrust coefficient in `C_t = prop_thrust L^2 |eta| eta / 2` (-).
-    pub prop_thrust: f64,
-    /// Added to u in the propeller terms against division by zero (m/s). MSS: 1e-10; set 0
-    /// for the exact propeller model (trim at `n = u / prop_advance` exactly).
-    pub eps_prop: f64,
-    /// Time constant of all five actuators (s).
-    pub actuator_time_constant: f64,
-    /// Fin deflection limit (rad), for all four fins.
-    pub delta_max: f64,
-    /// Propeller speed limit (rpm).
-    pub n_max_rpm: f64,
+parameters! {
+    /// Parameters of the NPS AUV II: geometry, mass, actuators and the nondimensional
+    /// hydrodynamic derivatives (prime system, \[Fossen2021\] App. D.2, scaled by L and rho).
+    ///
+    /// Every default is the value of MSS `npsauv.m`, which takes them from
+    /// \[HealeyLienard1993\]. Scene files override any field by its name.
+    #[expect(non_snake_case, reason = "SNAME notation")]
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields, default)]
+    pub struct NpsAuv2Params {
+        /// Hull length L (m).
+        pub length: f64,
+        /// Acceleration of gravity g (m/s^2).
+        pub g: f64,
+        /// Weight W (N); the mass is W/g.
+        pub weight: f64,
+        /// Buoyancy B (N).
+        pub buoyancy: f64,
+        /// Water density rho (kg/m^3).
+        pub rho: f64,
+        /// Centre of gravity from CO, x_g (m).
+        pub x_g: f64,
+        /// Centre of gravity from CO, y_g (m).
+        pub y_g: f64,
+        /// Centre of gravity from CO, z_g (m).
+        pub z_g: f64,
+        /// Centre of buoyancy from CO, x_b (m).
+        pub x_b: f64,
+        /// Centre of buoyancy from CO, y_b (m).
+        pub y_b: f64,
+        /// Centre of buoyancy from CO, z_b (m).
+        pub z_b: f64,
+        /// Moment of inertia about x, I_x (kg m^2).
+        pub i_x: f64,
+        /// Moment of inertia about y, I_y (kg m^2).
+        pub i_y: f64,
+        /// Moment of inertia about z, I_z (kg m^2).
+        pub i_z: f64,
+        /// Product of inertia I_xy (kg m^2), entering I_g as -I_xy.
+        pub i_xy: f64,
+        /// Product of inertia I_yz (kg m^2).
+        pub i_yz: f64,
+        /// Product of inertia I_xz (kg m^2).
+        pub i_xz: f64,
+        /// Cross-flow drag coefficient in sway C_dy (-).
+        pub cd_y: f64,
+        /// Cross-flow drag coefficient in heave C_dz (-).
+        pub cd_z: f64,
+        /// Average height of the submerged body H_x (m).
+        pub hull_height: f64,
+        /// Average width of the submerged body B_x (m).
+        pub hull_width: f64,
+        /// Number of strip intervals of the cross-flow integral (11 stations for 10).
+        pub crossflow_intervals: usize,
+        /// Added to the cross-flow speed against 0/0 (m/s).
+        pub crossflow_eps: f64,
+        /// Propeller drag coefficient C_d0 in `X_prop = C_d0 (|eta| eta - 1)` (-).
+        pub prop_cd0: f64,
+        /// Propeller advance coefficient: `eta = prop_advance n_p / u` (m/rad).
+        pub prop_advance: f64,
+        /// Propeller thrust coefficient in `C_t = prop_thrust L^2 |eta| eta / 2` (-).
+        pub prop_thrust: f64,
+        /// Added to u in the propeller terms against division by zero (m/s). MSS: 1e-10; set 0
+        /// for the exact propeller model (trim at `n = u / prop_advance` exactly).
+        pub eps_prop: f64,
+        /// Time constant of all five actuators (s).
+        pub actuator_time_constant: f64,
+        /// Fin deflection limit (rad), for all four fins.
+        pub delta_max: f64,
+        /// Propeller speed limit (rpm).
+        pub n_max_rpm: f64,
 
-    /// X_p_p (-)
-    pub X_p_p: f64,
-    /// X_q_q (-)
-    pub X_q_q: f64,
-    /// X_r_r (-)
-    pub X_r_r: f64,
-    /// X_p_r (-)
-    pub X_p_r: f64,
-    /// X_udot (-)
-    pub X_udot: f64,
-    /// X_w_q (-)
-    pub X_w_q: f64,
-    /// X_v_p (-)
-    pub X_v_p: f64,
-    /// X_v_r (-)
-    pub X_v_r: f64,
-    /// X_q_ds (-)
-    pub X_q_ds: f64,
-    /// X_q_db2 (-): per bow plane, each of delta_bp and delta_bs.
-    pub X_q_db2: f64,
-    /// X_r_dr (-)
-    pub X_r_dr: f64,
-    /// X_v_v (-)
-    pub X_v_v: f64,
-    /// X_w_w (-)
-    pub X_w_w: f64,
-    /// X_v_dr (-)
-    pub X_v_dr: f64,
-    /// X_w_ds (-)
-    pub X_w_ds: f64,
-    /// X_w_db2 (-)
-    pub X_w_db2: f64,
-    /// X_ds_ds (-)
-    pub X_ds_ds: f64,
-    /// X_dr_dr (-)
-    pub X_dr_dr: f64,
-    /// X_q_ds_n (-): propeller-wake term, times epsilon.
-    pub X_q_ds_n: f64,
-    /// X_w_ds_n (-)
-    pub X_w_ds_n: f64,
-    /// X_ds_ds_n (-)
-    pub X_ds_ds_n: f64,
+        /// X_p_p (-)
+        pub X_p_p: f64,
+        /// X_q_q (-)
+        pub X_q_q: f64,
+        /// X_r_r (-)
+        pub X_r_r: f64,
+        /// X_p_r (-)
+        pub X_p_r: f64,
+        /// X_udot (-)
+        pub X_udot: f64,
+        /// X_w_q (-)
+        pub X_w_q: f64,
+        /// X_v_p (-)
+        pub X_v_p: f64,
+        /// X_v_r (-)
+        pub X_v_r: f64,
+        /// X_q_ds (-)
+        pub X_q_ds: f64,
+        /// X_q_db2 (-): per bow plane, each of delta_bp and delta_bs.
+        pub X_q_db2: f64,
+        /// X_r_dr (-)
+        pub X_r_dr: f64,
+        /// X_v_v (-)
+        pub X_v_v: f64,
+        /// X_w_w (-)
+        pub X_w_w: f64,
+        /// X_v_dr (-)
+        pub X_v_dr: f64,
+        /// X_w_ds (-)
+        pub X_w_ds: f64,
+        /// X_w_db2 (-)
+        pub X_w_db2: f64,
+        /// X_ds_ds (-)
+        pub X_ds_ds: f64,
+        /// X_dr_dr (-)
+        pub X_dr_dr: f64,
+        /// X_q_ds_n (-): propeller-wake term, times epsilon.
+        pub X_q_ds_n: f64,
+        /// X_w_ds_n (-)
+        pub X_w_ds_n: f64,
+        /// X_ds_ds_n (-)
+        pub X_ds_ds_n: f64,
 
-    /// Y_pdot (-)
-    pub Y_pdot: f64,
-    /// Y_rdot (-)
-    pub Y_rdot: f64,
-    /// Y_p_q (-)
-    pub Y_p_q: f64,
-    /// Y_q_r (-)
-    pub Y_q_r: f64,
-    /// Y_vdot (-)
-    pub Y_vdot: f64,
-    /// Y_p (-)
-    pub Y_p: f64,
-    /// Y_r (-)
-    pub Y_r: f64,
-    /// Y_v_q (-)
-    pub Y_v_q: f64,
-    /// Y_w_p (-)
-    pub Y_w_p: f64,
-    /// Y_w_r (-)
-    pub Y_w_r: f64,
-    /// Y_v (-)
-    pub Y_v: f64,
-    /// Y_v_w (-)
-    pub Y_v_w: f64,
-    /// Y_dr (-)
-    pub Y_dr: f64,
+        /// Y_pdot (-)
+        pub Y_pdot: f64,
+        /// Y_rdot (-)
+        pub Y_rdot: f64,
+        /// Y_p_q (-)
+        pub Y_p_q: f64,
+        /// Y_q_r (-)
+        pub Y_q_r: f64,
+        /// Y_vdot (-)
+        pub Y_vdot: f64,
+        /// Y_p (-)
+        pub Y_p: f64,
+        /// Y_r (-)
+        pub Y_r: f64,
+        /// Y_v_q (-)
+        pub Y_v_q: f64,
+        /// Y_w_p (-)
+        pub Y_w_p: f64,
+        /// Y_w_r (-)
+        pub Y_w_r: f64,
+        /// Y_v (-)
+        pub Y_v: f64,
+        /// Y_v_w (-)
+        pub Y_v_w: f64,
+        /// Y_dr (-)
+        pub Y_dr: f64,
 
-    /// Z_qdot (-)
-    pub Z_qdot: f64,
-    /// Z_p_p (-)
-    pub Z_p_p: f64,
-    /// Z_p_r (-)
-    pub Z_p_r: f64,
-    /// Z_r_r (-)
-    pub Z_r_r: f64,
-    /// Z_wdot (-)
-    pub Z_wdot: f64,
-    /// Z_q (-)
-    pub Z_q: f64,
-    /// Z_v_p (-)
-    pub Z_v_p: f64,
-    /// Z_v_r (-)
-    pub Z_v_r: f64,
-    /// Z_w (-)
-    pub Z_w: f64,
-    /// Z_v_v (-)
-    pub Z_v_v: f64,
-    /// Z_ds (-)
-    pub Z_ds: f64,
-    /// Z_db2 (-)
-    pub Z_db2: f64,
-    /// Z_q_n (-)
-    pub Z_q_n: f64,
-    /// Z_w_n (-)
-    pub Z_w_n: f64,
-    /// Z_ds_n (-)
-    pub Z_ds_n: f64,
+        /// Z_qdot (-)
+        pub Z_qdot: f64,
+        /// Z_p_p (-)
+        pub Z_p_p: f64,
+        /// Z_p_r (-)
+        pub Z_p_r: f64,
+        /// Z_r_r (-)
+        pub Z_r_r: f64,
+        /// Z_wdot (-)
+        pub Z_wdot: f64,
+        /// Z_q (-)
+        pub Z_q: f64,
+        /// Z_v_p (-)
+        pub Z_v_p: f64,
+        /// Z_v_r (-)
+        pub Z_v_r: f64,
+        /// Z_w (-)
+        pub Z_w: f64,
+        /// Z_v_v (-)
+        pub Z_v_v: f64,
+        /// Z_ds (-)
+        pub Z_ds: f64,
+        /// Z_db2 (-)
+        pub Z_db2: f64,
+        /// Z_q_n (-)
+        pub Z_q_n: f64,
+        /// Z_w_n (-)
+        pub Z_w_n: f64,
+        /// Z_ds_n (-)
+        pub Z_ds_n: f64,
 
-    /// K_pdot (-)
-    pub K_pdot: f64,
-    /// K_rdot (-)
-    pub K_rdot: f64,
-    /// K_p_q (-)
-    pub K_p_q: f64,
-    /// K_q_r (-)
-    pub K_q_r: f64,
-    /// K_vdot (-)
-    pub K_vdot: f64,
-    /// K_p (-)
-    pub K_p: f64,
-    /// K_r (-)
-    pub K_r: f64,
-    /// K_v_q (-)
-    pub K_v_q: f64,
-    /// K_w_p (-)
-    pub K_w_p: f64,
-    /// K_w_r (-)
-    pub K_w_r: f64,
-    /// K_v (-)
-    pub K_v: f64,
-    /// K_v_w (-)
-    pub K_v_w: f64,
-    /// K_db2 (-)
-    pub K_db2: f64,
-    /// K_p_n (-)
-    pub K_p_n: f64,
-    /// K_prop (-): propeller roll moment.
-    pub K_prop: f64,
+        /// K_pdot (-)
+        pub K_pdot: f64,
+        /// K_rdot (-)
+        pub K_rdot: f64,
+        /// K_p_q (-)
+        pub K_p_q: f64,
+        /// K_q_r (-)
+        pub K_q_r: f64,
+        /// K_vdot (-)
+        pub K_vdot: f64,
+        /// K_p (-)
+        pub K_p: f64,
+        /// K_r (-)
+        pub K_r: f64,
+        /// K_v_q (-)
+        pub K_v_q: f64,
+        /// K_w_p (-)
+        pub K_w_p: f64,
+        /// K_w_r (-)
+        pub K_w_r: f64,
+        /// K_v (-)
+        pub K_v: f64,
+        /// K_v_w (-)
+        pub K_v_w: f64,
+        /// K_db2 (-)
+        pub K_db2: f64,
+        /// K_p_n (-)
+        pub K_p_n: f64,
+        /// K_prop (-): propeller roll moment.
+        pub K_prop: f64,
 
-    /// M_qdot (-)
-    pub M_qdot: f64,
-    /// M_p_p (-)
-    pub M_p_p: f64,
-    /// M_p_r (-)
-    pub M_p_r: f64,
-    /// M_r_r (-)
-    pub M_r_r: f64,
-    /// M_wdot (-)
-    pub M_wdot: f64,
-    /// M_q (-): multiplies u_r q (MSS `Muq`).
-    pub M_q: f64,
-    /// M_v_p (-)
-    pub M_v_p: f64,
-    /// M_v_r (-)
-    pub M_v_r: f64,
-    /// M_w (-): multiplies u_r w_r (MSS `Muw`).
-    pub M_w: f64,
-    /// M_v_v (-)
-    pub M_v_v: f64,
-    /// M_ds (-)
-    pub M_ds: f64,
-    /// M_db2 (-)
-    pub M_db2: f64,
-    /// M_q_n (-)
-    pub M_q_n: f64,
-    /// M_w_n (-)
-    pub M_w_n: f64,
-    /// M_ds_n (-)
-    pub M_ds_n: f64,
+        /// M_qdot (-)
+        pub M_qdot: f64,
+        /// M_p_p (-)
+        pub M_p_p: f64,
+        /// M_p_r (-)
+        pub M_p_r: f64,
+        /// M_r_r (-)
+        pub M_r_r: f64,
+        /// M_wdot (-)
+        pub M_wdot: f64,
+        /// M_q (-): multiplies u_r q (MSS `Muq`).
+        pub M_q: f64,
+        /// M_v_p (-)
+        pub M_v_p: f64,
+        /// M_v_r (-)
+        pub M_v_r: f64,
+        /// M_w (-): multiplies u_r w_r (MSS `Muw`).
+        pub M_w: f64,
+        /// M_v_v (-)
+        pub M_v_v: f64,
+        /// M_ds (-)
+        pub M_ds: f64,
+        /// M_db2 (-)
+        pub M_db2: f64,
+        /// M_q_n (-)
+        pub M_q_n: f64,
+        /// M_w_n (-)
+        pub M_w_n: f64,
+        /// M_ds_n (-)
+        pub M_ds_n: f64,
 
-    /// N_pdot (-)
-    pub N_pdot: f64,
-    /// N_rdot (-)
-    pub N_rdot: f64,
-    /// N_p_q (-)
-    pub N_p_q: f64,
-    /// N_q_r (-)
-    pub N_q_r: f64,
-    /// N_vdot (-)
-    pub N_vdot: f64,
-    /// N_p (-)
-    pub N_p: f64,
-    /// N_r (-)
-    pub N_r: f64,
-    /// N_v_q (-)
-    pub N_v_q: f64,
-    /// N_w_p (-)
-    pub N_w_p: f64,
-    /// N_w_r (-)
-    pub N_w_r: f64,
-    /// N_v (-)
-    pub N_v: f64,
-    /// N_v_w (-)
-    pub N_v_w: f64,
-    /// N_dr (-)
-    pub N_dr: f64,
-    /// N_prop (-): propeller yaw moment.
-    pub N_prop: f64,
+        /// N_pdot (-)
+        pub N_pdot: f64,
+        /// N_rdot (-)
+        pub N_rdot: f64,
+        /// N_p_q (-)
+        pub N_p_q: f64,
+        /// N_q_r (-)
+        pub N_q_r: f64,
+        /// N_vdot (-)
+        pub N_vdot: f64,
+        /// N_p (-)
+        pub N_p: f64,
+        /// N_r (-)
+        pub N_r: f64,
+        /// N_v_q (-)
+        pub N_v_q: f64,
+        /// N_w_p (-)
+        pub N_w_p: f64,
+        /// N_w_r (-)
+        pub N_w_r: f64,
+        /// N_v (-)
+        pub N_v: f64,
+        /// N_v_w (-)
+        pub N_v_w: f64,
+        /// N_dr (-)
+        pub N_dr: f64,
+        /// N_prop (-): propeller yaw moment.
+        pub N_prop: f64,
+    }
 }
 
 impl Default for NpsAuv2Params {

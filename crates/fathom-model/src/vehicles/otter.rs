@@ -11,6 +11,7 @@
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
+use super::params::parameters;
 use crate::actuator::satlim;
 use crate::added_mass::{added_mass_surge, c_a};
 use crate::crossflow::hoerner_strips;
@@ -31,90 +32,92 @@ pub type OtterCommand = SVector<f64, 2>;
 /// rad/s per rpm.
 const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
 
-/// Parameters of the Otter. Every default is the value in MSS `otter.m`, except the
-/// payload (MSS `SIMotter.m`'s) and the hull's freeboard (ours: MSS has no hull form).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct OtterParams {
-    /// Payload mass m_p (kg), 0 to 45 kg.
-    pub mp: f64,
-    /// Payload position from the CO, x_p (m).
-    pub xp: f64,
-    /// Payload position from the CO, y_p (m).
-    pub yp: f64,
-    /// Payload position from the CO, z_p (m).
-    pub zp: f64,
-    /// Acceleration of gravity g (m/s^2).
-    pub g: f64,
-    /// Water density rho (kg/m^3).
-    pub rho: f64,
-    /// Length L (m).
-    pub length: f64,
-    /// Beam B (m).
-    pub beam: f64,
-    /// Hull mass m, without payload (kg).
-    pub mass: f64,
-    /// Hull centre of gravity from the CO, x_g (m).
-    pub x_g: f64,
-    /// Hull centre of gravity from the CO, y_g (m).
-    pub y_g: f64,
-    /// Hull centre of gravity from the CO, z_g (m).
-    pub z_g: f64,
-    /// Roll radius of gyration as a fraction of the beam, R44 = r44 B (-).
-    pub r44: f64,
-    /// Pitch radius of gyration as a fraction of the length, R55 = r55 L (-).
-    pub r55: f64,
-    /// Yaw radius of gyration as a fraction of the length, R66 = r66 L (-).
-    pub r66: f64,
-    /// Sway time constant T_sway, Y_v = -M_22 / T_sway (s).
-    pub t_sway: f64,
-    /// Yaw time constant T_yaw, N_r = -M_66 / T_yaw (s).
-    pub t_yaw: f64,
-    /// Maximum forward speed U_max, which sets X_u (m/s).
-    pub u_max: f64,
-    /// Beam of one pontoon B_pont (m).
-    pub pontoon_beam: f64,
-    /// Centre line to the waterline-area centre of a pontoon, y_pont (m); also the
-    /// propellers' lever arm.
-    pub pontoon_y: f64,
-    /// Waterline area coefficient of a pontoon C_w (-).
-    pub cw_pontoon: f64,
-    /// Block coefficient of a pontoon C_b (-).
-    pub cb_pontoon: f64,
-    /// Longitudinal centre of flotation from the CO, LCF (m).
-    pub lcf: f64,
-    /// Bollard pull of both propellers ahead (kgf); with `k_pos` it sets n_max, and it
-    /// sets the surge damping X_u = -bollard_ahead g / U_max.
-    pub bollard_ahead: f64,
-    /// Bollard pull of both propellers astern (kgf); with `k_neg` it sets n_min.
-    pub bollard_astern: f64,
-    /// Thrust coefficient of one propeller ahead, T = k_pos n |n| (N s^2).
-    pub k_pos: f64,
-    /// Thrust coefficient of one propeller astern (N s^2).
-    pub k_neg: f64,
-    /// Added mass in sway as a fraction of m, -Y_vdot / m (-).
-    pub sway_added_mass: f64,
-    /// Added mass in heave as a fraction of m, -Z_wdot / m (-).
-    pub heave_added_mass: f64,
-    /// Added roll inertia as a fraction of I_x, -K_pdot / I_x (-).
-    pub roll_added_inertia: f64,
-    /// Added pitch inertia as a fraction of I_y, -M_qdot / I_y (-).
-    pub pitch_added_inertia: f64,
-    /// Added yaw inertia as a fraction of I_z, -N_rdot / I_z (-).
-    pub yaw_added_inertia: f64,
-    /// Relative damping ratio in heave (-).
-    pub zeta_heave: f64,
-    /// Relative damping ratio in roll (-).
-    pub zeta_roll: f64,
-    /// Relative damping ratio in pitch (-).
-    pub zeta_pitch: f64,
-    /// Nonlinear yaw damping, N = N_r (1 + c |r|) r, c (s/rad).
-    pub yaw_damping_quadratic: f64,
-    /// Fraction of the pontoons' rectangular waterplane inertia in the longitudinal
-    /// I_L (-).
-    pub longitudinal_inertia_factor: f64,
-    /// Deck height above the CO, for the hull shape only (m).
-    pub freeboard: f64,
+parameters! {
+    /// Parameters of the Otter. Every default is the value in MSS `otter.m`, except the
+    /// payload (MSS `SIMotter.m`'s) and the hull's freeboard (ours: MSS has no hull form).
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields, default)]
+    pub struct OtterParams {
+        /// Payload mass m_p (kg), 0 to 45 kg.
+        pub mp: f64,
+        /// Payload position from the CO, x_p (m).
+        pub xp: f64,
+        /// Payload position from the CO, y_p (m).
+        pub yp: f64,
+        /// Payload position from the CO, z_p (m).
+        pub zp: f64,
+        /// Acceleration of gravity g (m/s^2).
+        pub g: f64,
+        /// Water density rho (kg/m^3).
+        pub rho: f64,
+        /// Length L (m).
+        pub length: f64,
+        /// Beam B (m).
+        pub beam: f64,
+        /// Hull mass m, without payload (kg).
+        pub mass: f64,
+        /// Hull centre of gravity from the CO, x_g (m).
+        pub x_g: f64,
+        /// Hull centre of gravity from the CO, y_g (m).
+        pub y_g: f64,
+        /// Hull centre of gravity from the CO, z_g (m).
+        pub z_g: f64,
+        /// Roll radius of gyration as a fraction of the beam, R44 = r44 B (-).
+        pub r44: f64,
+        /// Pitch radius of gyration as a fraction of the length, R55 = r55 L (-).
+        pub r55: f64,
+        /// Yaw radius of gyration as a fraction of the length, R66 = r66 L (-).
+        pub r66: f64,
+        /// Sway time constant T_sway, Y_v = -M_22 / T_sway (s).
+        pub t_sway: f64,
+        /// Yaw time constant T_yaw, N_r = -M_66 / T_yaw (s).
+        pub t_yaw: f64,
+        /// Maximum forward speed U_max, which sets X_u (m/s).
+        pub u_max: f64,
+        /// Beam of one pontoon B_pont (m).
+        pub pontoon_beam: f64,
+        /// Centre line to the waterline-area centre of a pontoon, y_pont (m); also the
+        /// propellers' lever arm.
+        pub pontoon_y: f64,
+        /// Waterline area coefficient of a pontoon C_w (-).
+        pub cw_pontoon: f64,
+        /// Block coefficient of a pontoon C_b (-).
+        pub cb_pontoon: f64,
+        /// Longitudinal centre of flotation from the CO, LCF (m).
+        pub lcf: f64,
+        /// Bollard pull of both propellers ahead (kgf); with `k_pos` it sets n_max, and it
+        /// sets the surge damping X_u = -bollard_ahead g / U_max.
+        pub bollard_ahead: f64,
+        /// Bollard pull of both propellers astern (kgf); with `k_neg` it sets n_min.
+        pub bollard_astern: f64,
+        /// Thrust coefficient of one propeller ahead, T = k_pos n |n| (N s^2).
+        pub k_pos: f64,
+        /// Thrust coefficient of one propeller astern (N s^2).
+        pub k_neg: f64,
+        /// Added mass in sway as a fraction of m, -Y_vdot / m (-).
+        pub sway_added_mass: f64,
+        /// Added mass in heave as a fraction of m, -Z_wdot / m (-).
+        pub heave_added_mass: f64,
+        /// Added roll inertia as a fraction of I_x, -K_pdot / I_x (-).
+        pub roll_added_inertia: f64,
+        /// Added pitch inertia as a fraction of I_y, -M_qdot / I_y (-).
+        pub pitch_added_inertia: f64,
+        /// Added yaw inertia as a fraction of I_z, -N_rdot / I_z (-).
+        pub yaw_added_inertia: f64,
+        /// Relative damping ratio in heave (-).
+        pub zeta_heave: f64,
+        /// Relative damping ratio in roll (-).
+        pub zeta_roll: f64,
+        /// Relative damping ratio in pitch (-).
+        pub zeta_pitch: f64,
+        /// Nonlinear yaw damping, N = N_r (1 + c |r|) r, c (s/rad).
+        pub yaw_damping_quadratic: f64,
+        /// Fraction of the pontoons' rectangular waterplane inertia in the longitudinal
+        /// I_L (-).
+        pub longitudinal_inertia_factor: f64,
+        /// Deck height above the CO, for the hull shape only (m).
+        pub freeboard: f64,
+    }
 }
 
 impl Default for OtterParams {

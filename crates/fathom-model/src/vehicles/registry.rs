@@ -82,7 +82,12 @@ pub struct PaperModels {
 /// the other layers need to know of it.
 pub trait BuiltIn: Trimmable + Clone + std::fmt::Debug + Into<super::AnyVehicle> + 'static {
     /// Its parameters (serde, so a scene's `[vehicle.params]` can override any by name).
-    type Params: Serialize + DeserializeOwned + Default + Clone + std::fmt::Debug;
+    type Params: Serialize
+        + DeserializeOwned
+        + Default
+        + Clone
+        + std::fmt::Debug
+        + super::Parameters;
     /// One line on the vehicle and its source, for `--help` texts.
     const DESCRIPTION: &'static str;
     /// The names of its corrections of MSS behaviour.

@@ -8,6 +8,7 @@
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
+use super::params::parameters;
 use crate::actuator::sat;
 use crate::added_mass::{c_a, imlay61};
 use crate::crossflow::cylinder_strips;
@@ -25,81 +26,83 @@ pub type Remus100State = SVector<f64, 12>;
 /// The 3 commands `[delta_r delta_s n_rpm]` (rad, rad, rpm), saturated inside the model.
 pub type Remus100Command = SVector<f64, 3>;
 
-/// Parameters of the REMUS 100. Every default is the value in MSS `remus100.m` (or the MSS
-/// function named on its line).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Remus100Params {
-    /// Hull length L (m).
-    pub length: f64,
-    /// Hull diameter D (m).
-    pub diameter: f64,
-    /// Planform area as a fraction of L D (-).
-    pub planform_fraction: f64,
-    /// Scale of the spheroid semi-axes a = s L/2, b = s D/2 (-), chosen to give m = 31.9 kg.
-    pub spheroid_scale: f64,
-    /// Added roll inertia as a fraction of I_x, r44 (-).
-    pub r44: f64,
-    /// Centre of gravity from CO, x_g (m).
-    pub x_g: f64,
-    /// Centre of gravity from CO, y_g (m).
-    pub y_g: f64,
-    /// Centre of gravity from CO, z_g (m).
-    pub z_g: f64,
-    /// Centre of buoyancy from CO, x_b (m).
-    pub x_b: f64,
-    /// Centre of buoyancy from CO, y_b (m).
-    pub y_b: f64,
-    /// Centre of buoyancy from CO, z_b (m).
-    pub z_b: f64,
-    /// Latitude that sets g (rad).
-    pub latitude: f64,
-    /// Water density in the added mass, lift/drag and fin forces (kg/m^3).
-    pub rho: f64,
-    /// Water density used for the rigid-body mass of the spheroid (kg/m^3).
-    pub rho_mass: f64,
-    /// Water density in the cross-flow drag (kg/m^3).
-    pub rho_crossflow: f64,
-    /// Hull drag coefficient C_d (-), on the frontal area pi b^2.
-    pub cd_hull: f64,
-    /// Propeller diameter (m).
-    pub prop_diameter: f64,
-    /// Thrust deduction number t (-).
-    pub thrust_deduction: f64,
-    /// Advance-speed ratio, V_a = ratio U (-); 1 - w with wake fraction w.
-    pub advance_ratio: f64,
-    /// Largest advance number of the linear K_T, K_Q fits (-).
-    pub ja_max: f64,
-    /// Thrust coefficient at J_a = 0 (-).
-    pub kt_0: f64,
-    /// Torque coefficient at J_a = 0 (-).
-    pub kq_0: f64,
-    /// Thrust coefficient at J_a = ja_max (-).
-    pub kt_max: f64,
-    /// Torque coefficient at J_a = ja_max (-).
-    pub kq_max: f64,
-    /// Scale of the propeller roll moment (-); MSS divides it by 10.
-    pub prop_roll_scale: f64,
-    /// Area of one fin (m^2); rudder and stern plane each have two.
-    pub fin_area: f64,
-    /// Rudder lift coefficient C_L_delta_r (-).
-    pub cl_delta_r: f64,
-    /// Stern-plane lift coefficient C_L_delta_s (-).
-    pub cl_delta_s: f64,
-    /// Surge time constant T1 of the low-speed linear damping (s).
-    pub t_surge: f64,
-    /// Sway (and heave) time constant T2 (s).
-    pub t_sway: f64,
-    /// Yaw time constant T6 (s).
-    pub t_yaw: f64,
-    /// Relative damping ratio in roll zeta4 (-).
-    pub zeta_roll: f64,
-    /// Relative damping ratio in pitch zeta5 (-).
-    pub zeta_pitch: f64,
-    /// Fin deflection limit (rad).
-    pub delta_max: f64,
-    /// Propeller speed limit (rpm).
-    pub n_max_rpm: f64,
+parameters! {
+    /// Parameters of the REMUS 100. Every default is the value in MSS `remus100.m` (or the MSS
+    /// function named on its line).
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields, default)]
+    pub struct Remus100Params {
+        /// Hull length L (m).
+        pub length: f64,
+        /// Hull diameter D (m).
+        pub diameter: f64,
+        /// Planform area as a fraction of L D (-).
+        pub planform_fraction: f64,
+        /// Scale of the spheroid semi-axes a = s L/2, b = s D/2 (-), chosen to give m = 31.9 kg.
+        pub spheroid_scale: f64,
+        /// Added roll inertia as a fraction of I_x, r44 (-).
+        pub r44: f64,
+        /// Centre of gravity from CO, x_g (m).
+        pub x_g: f64,
+        /// Centre of gravity from CO, y_g (m).
+        pub y_g: f64,
+        /// Centre of gravity from CO, z_g (m).
+        pub z_g: f64,
+        /// Centre of buoyancy from CO, x_b (m).
+        pub x_b: f64,
+        /// Centre of buoyancy from CO, y_b (m).
+        pub y_b: f64,
+        /// Centre of buoyancy from CO, z_b (m).
+        pub z_b: f64,
+        /// Latitude that sets g (rad).
+        pub latitude: f64,
+        /// Water density in the added mass, lift/drag and fin forces (kg/m^3).
+        pub rho: f64,
+        /// Water density used for the rigid-body mass of the spheroid (kg/m^3).
+        pub rho_mass: f64,
+        /// Water density in the cross-flow drag (kg/m^3).
+        pub rho_crossflow: f64,
+        /// Hull drag coefficient C_d (-), on the frontal area pi b^2.
+        pub cd_hull: f64,
+        /// Propeller diameter (m).
+        pub prop_diameter: f64,
+        /// Thrust deduction number t (-).
+        pub thrust_deduction: f64,
+        /// Advance-speed ratio, V_a = ratio U (-); 1 - w with wake fraction w.
+        pub advance_ratio: f64,
+        /// Largest advance number of the linear K_T, K_Q fits (-).
+        pub ja_max: f64,
+        /// Thrust coefficient at J_a = 0 (-).
+        pub kt_0: f64,
+        /// Torque coefficient at J_a = 0 (-).
+        pub kq_0: f64,
+        /// Thrust coefficient at J_a = ja_max (-).
+        pub kt_max: f64,
+        /// Torque coefficient at J_a = ja_max (-).
+        pub kq_max: f64,
+        /// Scale of the propeller roll moment (-); MSS divides it by 10.
+        pub prop_roll_scale: f64,
+        /// Area of one fin (m^2); rudder and stern plane each have two.
+        pub fin_area: f64,
+        /// Rudder lift coefficient C_L_delta_r (-).
+        pub cl_delta_r: f64,
+        /// Stern-plane lift coefficient C_L_delta_s (-).
+        pub cl_delta_s: f64,
+        /// Surge time constant T1 of the low-speed linear damping (s).
+        pub t_surge: f64,
+        /// Sway (and heave) time constant T2 (s).
+        pub t_sway: f64,
+        /// Yaw time constant T6 (s).
+        pub t_yaw: f64,
+        /// Relative damping ratio in roll zeta4 (-).
+        pub zeta_roll: f64,
+        /// Relative damping ratio in pitch zeta5 (-).
+        pub zeta_pitch: f64,
+        /// Fin deflection limit (rad).
+        pub delta_max: f64,
+        /// Propeller speed limit (rpm).
+        pub n_max_rpm: f64,
+    }
 }
 
 impl Default for Remus100Params {

@@ -8,6 +8,7 @@ mod file_vehicle;
 mod integrators;
 mod linearize;
 mod otter;
+mod params;
 mod properties;
 mod reference;
 

@@ -223,3 +223,14 @@ pub struct ThrustCurve {
     /// The name of a `[tables]` curve.
     pub table: Option<String>,
 }
+
+/// A vehicle file's scalar parameters a scene may override: the water density and gravity
+/// (the rest of the file is tables, thrusters and fins).
+impl crate::Parameters for VehicleFile {
+    fn slots(&mut self) -> Vec<(&'static str, crate::Slot<'_>)> {
+        vec![
+            ("rho", crate::Slot::Real(&mut self.rho)),
+            ("g", crate::Slot::Real(&mut self.g)),
+        ]
+    }
+}
