@@ -32,8 +32,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!(
             "{}: depth RMS error {:.4} m, heading RMS error {:.4} deg, {} samples",
             m.controller,
-            depth.rms_error,
-            heading.rms_error.to_degrees(),
+            depth.rms_error_settled,
+            heading.rms_error_settled.to_degrees(),
             memory.samples.len()
         );
         // It reaches the new depth and heading: the last sample is within 0.1 m of 20 m

@@ -54,6 +54,8 @@ pub fn write(
                 RGBColor(40, 120, 220),
                 RGBColor(60, 170, 80),
                 RGBColor(200, 60, 160),
+                RGBColor(120, 90, 40),
+                RGBColor(20, 20, 20),
             ];
             for (area, (label, pick, sc)) in areas.iter().zip(panels) {
                 let series: Vec<(String, Curve, Curve)> = runs
@@ -110,6 +112,10 @@ pub fn write(
                     .configure_mesh()
                     .x_desc("t (s)")
                     .y_desc(label)
+                    // A tick at zero computed as 1e-16 reads as zero.
+                    .y_label_formatter(&|y| {
+                        fathom::paper::fmt3(if y.abs() < 1e-12 { 0.0 } else { *y })
+                    })
                     .draw()?;
                 for (i, (run, main, second)) in series.iter().enumerate() {
                     let c = colours[i % colours.len()];

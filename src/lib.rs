@@ -27,3 +27,4 @@ pub use fathom_scene as scene;
 pub use fathom_sim as sim;
 
 pub mod output;
+pub mod paper;

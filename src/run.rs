@@ -21,9 +21,10 @@ use fathom::output::OutputSet;
     name and moved into place when complete; a run that stops early (divergence, Ctrl-C) \
     keeps what it simulated in FILE.partial.rrd (and .partial.csv) and exits 1.\n\n\
     Examples:\n  fathom run scenes/demo.toml\n  \
-    fathom run scenes/paper/diving_current_40.toml -o diving.rrd --metrics diving.json\n  \
+    fathom run scenes/paper/diving_disturbance_40.toml -o diving.rrd --metrics diving.json\n  \
     fathom run scenes/demo.toml --duration 30 --csv demo.csv --quiet\n  \
-    fathom run scenes/paper/diving_current_40.toml --plots docs/img\n  \
+    fathom run scenes/paper/diving_disturbance_40.toml --plots docs/img\n  \
+    fathom run scenes/paper/diving_nominal.toml --controllers ude-smc,ude-smc-eq39 --plots docs/img\n  \
     fathom run scenes/demo.toml --spawn --realtime        (watch it live, at wall-clock pace)\n  \
     fathom run scenes/demo.toml --connect --realtime 10   (a running viewer, ten times faster)")]
 pub struct RunArgs {
@@ -41,6 +42,10 @@ pub struct RunArgs {
     /// Simulated duration (s), overriding the scene's.
     #[arg(long)]
     duration: Option<f64>,
+    /// Run only these controller sets (their names in the scene), comma-separated; default
+    /// all.
+    #[arg(long, value_delimiter = ',')]
+    controllers: Vec<String>,
     /// No progress bar and no summary.
     #[arg(long)]
     quiet: bool,
@@ -140,10 +145,12 @@ fn summary_line(m: &RunMetrics) -> String {
         if let Some(p) = m.plane(plane) {
             let (unit, scale) = plane.display_unit();
             parts.push(format!(
-                "{} RMS error {:.4} {unit}, max {:.4} {unit}, fin TV {:.3} rad, saturated {:.1} s",
+                "{} RMS error {:.4} {unit} (settled {:.4}), max {:.4} {unit} (settled {:.4}), fin TV {:.3} rad, saturated {:.1} s",
                 plane.output_label(),
-                p.rms_error * scale,
-                p.max_error * scale,
+                p.rms_error_whole * scale,
+                p.rms_error_settled * scale,
+                p.max_error_whole * scale,
+                p.max_error_settled * scale,
                 p.control_total_variation,
                 p.time_saturated
             ));
@@ -180,7 +187,31 @@ fn scene_for_run(args: &RunArgs) -> Result<(SceneSource, Scene), Failure> {
             .set_duration(d)
             .map_err(|e| bad_input(format!("--duration: {e}")))?;
     }
+    if !args.controllers.is_empty() {
+        check_controller_names(&scene, &args.controllers, &args.scene)?;
+        scene
+            .controllers
+            .retain(|c| args.controllers.contains(&c.name));
+    }
     Ok((source, scene))
+}
+
+/// That every name in `wanted` is a controller set of `scene` (read from `path`), for
+/// `--controllers`.
+pub(crate) fn check_controller_names(
+    scene: &Scene,
+    wanted: &[String],
+    path: &Path,
+) -> Result<(), Failure> {
+    let names: Vec<&str> = scene.controllers.iter().map(|c| c.name.as_str()).collect();
+    match wanted.iter().find(|c| !names.contains(&c.as_str())) {
+        Some(c) => Err(bad_input(format!(
+            "--controllers: the scene {} has no controller set `{c}`; it has {}",
+            path.display(),
+            names.join(", ")
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// The recorders of `fathom run`, each writing into its file of the output set.

@@ -399,19 +399,10 @@ fn plan_of(
     if args.threads == Some(0) {
         return Err(bad_input("--threads must be at least 1"));
     }
-    let names: Vec<String> = scene.controllers.iter().map(|c| c.name.clone()).collect();
     let controllers = if args.controllers.is_empty() {
-        names.clone()
+        scene.controllers.iter().map(|c| c.name.clone()).collect()
     } else {
-        for c in &args.controllers {
-            if !names.contains(c) {
-                return Err(bad_input(format!(
-                    "--controllers: the scene {} has no controller set `{c}`; it has {}",
-                    args.scene.display(),
-                    names.join(", ")
-                )));
-            }
-        }
+        crate::run::check_controller_names(scene, &args.controllers, &args.scene)?;
         args.controllers.clone()
     };
     let shard = match &args.shard {

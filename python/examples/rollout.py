@@ -30,12 +30,12 @@ while True:
         break
 m = env.sim.metrics()
 print(f"feedback policy: return {episode_return:.1f}, heading RMS "
-      f"{np.rad2deg(m['steering']['rms_error']):.2f} deg, depth RMS {m['diving']['rms_error']:.3f} m")
+      f"{np.rad2deg(m['steering']['rms_error_settled']):.2f} deg, depth RMS {m['diving']['rms_error_settled']:.3f} m")
 
 # The scene's PID on the same task (the agent drives nothing), from the same start.
 pid = fathom.Sim(fathom.DEFAULT_TASK_SCENE)
 pid.reset(initial={"psi_deg": np.rad2deg(start["vehicle_psi"]), "z": start["vehicle_z"]})
 pid.step(steps=pid.total_steps)
 p = pid.metrics()
-print(f"scene PID:       heading RMS {np.rad2deg(p['steering']['rms_error']):.2f} deg, "
-      f"depth RMS {p['diving']['rms_error']:.3f} m")
+print(f"scene PID:       heading RMS {np.rad2deg(p['steering']['rms_error_settled']):.2f} deg, "
+      f"depth RMS {p['diving']['rms_error_settled']:.3f} m")

@@ -55,7 +55,7 @@ def test_feedback_policy_beats_doing_nothing():
     pd = rollout(env, pd_policy, seed=1)
     assert pd[4] and pd[0] > 0.1 * zero  # returns are negative: a tenth of the error
     m = env.sim.metrics()
-    assert m["steering"]["rms_error"] < np.deg2rad(2.0) and m["diving"]["rms_error"] < 0.5
+    assert m["steering"]["rms_error_settled"] < np.deg2rad(2.0) and m["diving"]["rms_error_settled"] < 0.5
 
 
 def test_action_channels_and_their_limits():

@@ -4,6 +4,7 @@
 
 mod eval;
 mod linearize;
+mod paper_tables;
 mod props;
 mod run;
 mod sweep;

@@ -89,7 +89,8 @@ fn scenes_lists_the_shipped_scenes() {
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);
     assert!(
-        text.contains("scenes/demo.toml") && text.contains("scenes/paper/diving_current_40.toml"),
+        text.contains("scenes/demo.toml")
+            && text.contains("scenes/paper/diving_disturbance_40.toml"),
         "{text}"
     );
     assert!(!text.contains("does not parse"), "{text}");
@@ -210,4 +211,49 @@ fn live_viewing_without_a_viewer_or_with_a_bad_url_is_a_clear_error() {
         stderr(&out)
     );
     assert!(!dir.join("x.rrd").exists());
+}
+
+#[test]
+fn controllers_selects_sets_and_names_the_ones_there_are() {
+    let dir = scratch("controllers");
+    let out = run(fathom()
+        .args([
+            "run",
+            "scenes/paper/diving_nominal.toml",
+            "--duration",
+            "20",
+            "--quiet",
+            "--controllers",
+            "smc,ude-smc",
+            "-o",
+        ])
+        .arg(dir.join("d.rrd"))
+        .arg("--metrics")
+        .arg(dir.join("d.json"))
+        .current_dir(repo()));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("d.json")).expect("metrics"))
+            .expect("json");
+    let sets: Vec<&str> = m["runs"]
+        .as_array()
+        .expect("runs")
+        .iter()
+        .filter_map(|r| r["controller"].as_str())
+        .collect();
+    assert_eq!(
+        sets,
+        ["ude-smc", "smc"],
+        "the scene's order, only those named"
+    );
+    let out = run(fathom()
+        .args(["run", "scenes/paper/diving_nominal.toml", "--quiet"])
+        .args(["--controllers", "ude"])
+        .current_dir(repo()));
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(
+        err.contains("no controller set `ude`") && err.contains("ude-smc, ude-smc-eq39, smc"),
+        "{err}"
+    );
 }

@@ -67,6 +67,7 @@ pub struct SteeringPrefilter {
     pub filter: Prefilter4,
     plant: Plant,
     v_d: f64,
+    sway: bool,
 }
 
 impl SteeringPrefilter {
@@ -76,7 +77,16 @@ impl SteeringPrefilter {
             filter: Prefilter4::new(omega, psi0),
             plant,
             v_d: 0.0,
+            sway: true,
         }
+    }
+
+    /// With `sway = false`, `v_d = 0` throughout (a heading-only reference): the error floor
+    /// the model section describes.
+    #[must_use]
+    pub fn with_sway(mut self, sway: bool) -> Self {
+        self.sway = sway;
+        self
     }
 
     fn v_rate(&self, v_d: f64, r_d: f64, r_d_dot: f64) -> f64 {
@@ -89,8 +99,12 @@ impl SteeringPrefilter {
     pub fn reference(&self) -> (Vector3<f64>, Vector3<f64>) {
         let s = self.filter.state;
         let x_d = Vector3::new(self.v_d, s[1], s[0]);
-        let x_d_dot = Vector3::new(self.v_rate(self.v_d, s[1], s[2]), s[2], s[1]);
-        (x_d, x_d_dot)
+        let v_d_dot = if self.sway {
+            self.v_rate(self.v_d, s[1], s[2])
+        } else {
+            0.0
+        };
+        (x_d, Vector3::new(v_d_dot, s[2], s[1]))
     }
 
     /// Advance by `dt` with heading reference `psi_ref` held.
@@ -99,6 +113,9 @@ impl SteeringPrefilter {
         let s0 = self.filter.state;
         self.filter.step(psi_ref, dt);
         let s1 = self.filter.state;
+        if !self.sway {
+            return;
+        }
         let k1 = self.v_rate(self.v_d, s0[1], s0[2]);
         let k2 = self.v_rate(self.v_d + dt * k1, s1[1], s1[2]);
         self.v_d += 0.5 * dt * (k1 + k2);

@@ -20,6 +20,8 @@ use crate::{ControlError, Controller, ControllerSignals, Measurement, Plant, Sli
 /// `xi_dot = (S b)^-1 (S x_d_dot - S A x) - u_a - e_hat` and `xi(0) = -(S b)^-1 sigma(0)`.
 /// While unsaturated `u_a = u_eq - e_hat` makes `xi_dot = (S b)^-1 K sigma`, which is eq. 39
 /// exactly (forward Euler over the control period: the integral is the rectangle sum).
+/// [`UdeSmc::with_paper_form`] selects eq. 39 as printed, `xi_dot = (S b)^-1 K sigma`
+/// whatever the fin does, which winds up while the fin saturates (`docs/PAPER.md`).
 #[derive(Debug, Clone)]
 pub struct UdeSmc {
     plant: Plant,
@@ -31,6 +33,7 @@ pub struct UdeSmc {
     xi: Option<f64>,
     sigma: f64,
     e_hat: f64,
+    paper_form: bool,
 }
 
 impl UdeSmc {
@@ -70,7 +73,16 @@ impl UdeSmc {
             xi: None,
             sigma: 0.0,
             e_hat: 0.0,
+            paper_form: false,
         })
+    }
+
+    /// Integrate eq. 39 as printed (`paper = true`): the estimate ignores the input actually
+    /// applied, so it winds up while the fin saturates. Off by default.
+    #[must_use]
+    pub fn with_paper_form(mut self, paper: bool) -> Self {
+        self.paper_form = paper;
+        self
     }
 
     fn s_dot(&self, v: &nalgebra::Vector3<f64>) -> f64 {
@@ -90,9 +102,14 @@ impl Controller for UdeSmc {
     }
 
     fn applied(&mut self, m: &Measurement, u_applied: f64) {
-        let xi_dot = self.sb_inv * (self.s_dot(&m.x_d_dot) - self.s_dot(&(self.plant.a * m.x)))
-            - u_applied
-            - self.e_hat;
+        let xi_dot = if self.paper_form {
+            // Seed eq. 39: e_hat = (S b)^-1 / tau (sigma - sigma(0) + K integral(sigma)).
+            self.sb_inv * self.k * self.sigma
+        } else {
+            self.sb_inv * (self.s_dot(&m.x_d_dot) - self.s_dot(&(self.plant.a * m.x)))
+                - u_applied
+                - self.e_hat
+        };
         if let Some(xi) = self.xi.as_mut() {
             *xi += self.period * xi_dot;
         }

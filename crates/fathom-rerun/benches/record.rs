@@ -11,7 +11,7 @@ use fathom_rerun::RerunRecorder;
 use fathom_scene::SceneSource;
 use fathom_sim::{Recorder, Scenario};
 
-/// `scenes/paper/diving_current_40.toml` with its UDE-SMC only, logged at 20 Hz.
+/// `scenes/paper/diving_disturbance_40.toml` with its UDE-SMC only, logged at 20 Hz.
 const SCENE: &str = r#"
 name = "bench-diving"
 [vehicle]

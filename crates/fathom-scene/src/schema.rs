@@ -225,6 +225,48 @@ pub struct ReferenceSpec {
     pub steering: Option<Reference>,
     /// Depth reference (z, m).
     pub diving: Option<Reference>,
+    /// How the planes' prefilters start and what the steering one feeds forward.
+    #[serde(default, deserialize_with = "crate::table::one")]
+    pub prefilter: PrefilterSpec,
+}
+
+/// `[reference.prefilter]`: the prefilters' start and the steering sway reference.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PrefilterSpec {
+    /// Where each prefilter starts at rest.
+    #[serde(default)]
+    pub start: PrefilterStart,
+    /// Steering: feed forward the sway `v_d` the turn induces on the plant (true), or
+    /// `v_d = 0` as a heading-only reference would (false).
+    #[serde(default = "default_true")]
+    pub sway: bool,
+}
+
+impl Default for PrefilterSpec {
+    fn default() -> Self {
+        Self {
+            start: PrefilterStart::default(),
+            sway: true,
+        }
+    }
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// Where a prefilter starts at rest.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PrefilterStart {
+    /// At the vehicle's initial output: an initial offset from the reference is filtered
+    /// like a step, and the sliding surface starts at zero.
+    #[default]
+    Vehicle,
+    /// At the reference's value at t = 0: an initial offset is an error the controller
+    /// sees at once (the surface starts off zero).
+    Reference,
 }
 
 /// A reference signal by `kind`, with that kind's keys, passed through the plane's
@@ -534,6 +576,9 @@ pub struct UdeSmcSpec {
     pub k: f64,
     #[serde(default = "default_tau")]
     pub tau: f64,
+    /// Integrate eq. 39 as printed (winds up while the fin saturates).
+    #[serde(default)]
+    pub paper_form: bool,
     pub fin_max: Option<f64>,
     pub fin_max_deg: Option<f64>,
     pub fin_rate_deg: Option<f64>,

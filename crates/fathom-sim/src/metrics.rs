@@ -4,7 +4,8 @@
 //! depth step). The tracking-error statistics (against the prefiltered reference `y_d` the
 //! controller tracks) skip the first `settle` seconds of each segment; the step statistics
 //! (overshoot, settling time, steady-state error) are per segment, measured against the
-//! raw reference and the step size `r_new - y(start)`.
+//! raw reference and the step size `r_new - y(start)`. Each tracking statistic is given over
+//! the whole run too (`*_whole`), which includes the transients the window skips.
 
 use serde::Serialize;
 
@@ -14,10 +15,15 @@ use crate::recorder::PlaneSample;
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PlaneMetrics {
     /// RMS tracking error `y - y_d` (against the prefiltered reference the controller is
-    /// given) outside the settling windows (rad or m).
-    pub rms_error: f64,
+    /// given) over the whole run (rad or m).
+    pub rms_error_whole: f64,
+    /// Largest `|y - y_d|` over the whole run.
+    pub max_error_whole: f64,
+    /// RMS of `y - y_d` outside the settling windows (`output.settle` seconds after the
+    /// start of each segment): the post-transient figure; NaN when nothing is outside.
+    pub rms_error_settled: f64,
     /// Largest `|y - y_d|` outside the settling windows.
-    pub max_error: f64,
+    pub max_error_settled: f64,
     /// Integral of `|y - y_d|` over the whole run (rad s or m s).
     pub iae: f64,
     /// Overshoot of each step beyond its target, in % of the step (0 if none).
@@ -32,8 +38,19 @@ pub struct PlaneMetrics {
     pub control_total_variation: f64,
     /// Time with the fin at its limit (s).
     pub time_saturated: f64,
+    /// Time with the fin at its limit in each segment (s): per depth step, or the whole
+    /// run for a continuous reference.
+    pub time_saturated_per_step: Vec<f64>,
     /// RMS of the true lumped uncertainty e (rad).
     pub rms_e: f64,
+    /// Largest `|e|` (rad).
+    pub max_abs_e: f64,
+    /// Largest `|sigma|` over the run; NaN for controllers without a surface.
+    pub max_abs_sigma: f64,
+    /// Reaching time: from t = 0 to the last instant of the first segment at which
+    /// `|sigma|` exceeded 5 % of `|sigma(0)|` (s); NaN when the run starts on the surface
+    /// (`|sigma(0)| < 1e-9`) or the controller has none.
+    pub sigma_reach_time: f64,
     /// RMS of `e - e_hat` (rad); NaN for controllers without an estimate.
     pub rms_e_minus_e_hat: f64,
 }
@@ -170,7 +187,17 @@ struct Segment {
     step: f64,
     peak_beyond: f64,
     last_outside: f64,
+    saturated: f64,
     samples: Vec<(f64, f64)>,
+}
+
+/// The reaching of the sliding surface from `sigma(0)` (first segment only).
+#[derive(Debug, Clone, Copy)]
+struct Reaching {
+    /// `|sigma(0)|`.
+    sigma0: f64,
+    /// The last instant `|sigma|` was above 5 % of `|sigma(0)|`.
+    last_above: f64,
 }
 
 /// Accumulates [`PlaneMetrics`] sample by sample.
@@ -183,6 +210,11 @@ pub struct PlaneAccumulator {
     n_track: usize,
     sum_sq: f64,
     max_error: f64,
+    sum_sq_whole: f64,
+    max_error_whole: f64,
+    max_e: f64,
+    max_sigma: f64,
+    reaching: Option<Reaching>,
     iae: f64,
     energy: f64,
     tv: f64,
@@ -209,6 +241,11 @@ impl PlaneAccumulator {
             n_track: 0,
             sum_sq: 0.0,
             max_error: 0.0,
+            sum_sq_whole: 0.0,
+            max_error_whole: 0.0,
+            max_e: f64::NAN,
+            max_sigma: f64::NAN,
+            reaching: None,
             iae: 0.0,
             energy: 0.0,
             tv: 0.0,
@@ -238,12 +275,16 @@ impl PlaneAccumulator {
                 step: if self.stepwise { y_ref - y } else { 0.0 },
                 peak_beyond: 0.0,
                 last_outside: t,
+                saturated: 0.0,
                 samples: Vec::new(),
             });
         }
         self.last_ref = Some(y_ref);
         let err = y - y_ref;
         let track = y - y_d;
+        self.sum_sq_whole += track * track;
+        self.max_error_whole = self.max_error_whole.max(track.abs());
+        self.add_sigma(t, s.sigma);
         let seg = self.segments.last_mut().expect("a segment was pushed");
         if t - seg.start >= self.settle {
             self.n_track += 1;
@@ -274,12 +315,30 @@ impl PlaneAccumulator {
         self.last_u = Some(u);
         if u.abs() >= self.limit * (1.0 - 1e-9) {
             self.saturated += self.period;
+            seg.saturated += self.period;
         }
         self.n += 1;
         self.sum_e += e * e;
+        self.max_e = self.max_e.max(e.abs());
         if !e_hat.is_nan() {
             self.has_estimate = true;
             self.sum_de += (e - e_hat).powi(2);
+        }
+    }
+
+    /// The surface statistics of one instant: the largest `|sigma|`, and the reaching in
+    /// the first segment.
+    fn add_sigma(&mut self, t: f64, sigma: f64) {
+        if sigma.is_nan() {
+            return;
+        }
+        self.max_sigma = self.max_sigma.max(sigma.abs());
+        let reach = self.reaching.get_or_insert(Reaching {
+            sigma0: sigma.abs(),
+            last_above: t,
+        });
+        if self.segments.len() == 1 && sigma.abs() > 0.05 * reach.sigma0 {
+            reach.last_above = t;
         }
     }
 
@@ -313,12 +372,14 @@ impl PlaneAccumulator {
             });
         }
         PlaneMetrics {
-            rms_error: if self.n_track > 0 {
+            rms_error_whole: (self.sum_sq_whole / n).sqrt(),
+            max_error_whole: self.max_error_whole,
+            rms_error_settled: if self.n_track > 0 {
                 (self.sum_sq / self.n_track as f64).sqrt()
             } else {
                 f64::NAN
             },
-            max_error: self.max_error,
+            max_error_settled: self.max_error,
             iae: self.iae,
             overshoot_pct: overshoot,
             settling_time: settling,
@@ -326,7 +387,14 @@ impl PlaneAccumulator {
             control_energy: self.energy,
             control_total_variation: self.tv,
             time_saturated: self.saturated,
+            time_saturated_per_step: self.segments.iter().map(|s| s.saturated).collect(),
             rms_e: (self.sum_e / n).sqrt(),
+            max_abs_e: self.max_e,
+            max_abs_sigma: self.max_sigma,
+            sigma_reach_time: match self.reaching {
+                Some(r) if r.sigma0 >= 1e-9 => r.last_above,
+                _ => f64::NAN,
+            },
             rms_e_minus_e_hat: if self.has_estimate {
                 (self.sum_de / n).sqrt()
             } else {

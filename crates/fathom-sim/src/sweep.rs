@@ -113,9 +113,11 @@ pub fn metric_columns(scene: &Scene) -> Vec<String> {
     cols
 }
 
-const PLANE_METRICS: [&str; 11] = [
-    "rms_error",
-    "max_error",
+const PLANE_METRICS: [&str; 15] = [
+    "rms_error_whole",
+    "max_error_whole",
+    "rms_error_settled",
+    "max_error_settled",
     "iae",
     "overshoot_pct_max",
     "settling_time_max",
@@ -124,7 +126,9 @@ const PLANE_METRICS: [&str; 11] = [
     "control_total_variation",
     "time_saturated",
     "rms_e",
+    "max_abs_e",
     "rms_e_minus_e_hat",
+    "max_abs_sigma",
 ];
 
 fn follows_waypoints(scene: &Scene) -> bool {
@@ -153,12 +157,14 @@ fn max_of(v: &[f64]) -> f64 {
     })
 }
 
-fn plane_values(m: Option<&PlaneMetrics>) -> [f64; 11] {
+fn plane_values(m: Option<&PlaneMetrics>) -> [f64; PLANE_METRICS.len()] {
     match m {
-        None => [f64::NAN; 11],
+        None => [f64::NAN; PLANE_METRICS.len()],
         Some(m) => [
-            m.rms_error,
-            m.max_error,
+            m.rms_error_whole,
+            m.max_error_whole,
+            m.rms_error_settled,
+            m.max_error_settled,
             m.iae,
             if m.overshoot_pct.is_empty() {
                 f64::NAN
@@ -179,7 +185,9 @@ fn plane_values(m: Option<&PlaneMetrics>) -> [f64; 11] {
             m.control_total_variation,
             m.time_saturated,
             m.rms_e,
+            m.max_abs_e,
             m.rms_e_minus_e_hat,
+            m.max_abs_sigma,
         ],
     }
 }

@@ -131,6 +131,32 @@ fn regress_ude_does_not_wind_up_during_long_saturation() {
 }
 
 #[test]
+fn ude_paper_form_is_eq_39_through_saturation_and_winds_up() {
+    let p = diving();
+    let (tau, k) = (0.1, 1.0);
+    let mut literal = UdeSmc::new(p, paper_s_z(&p), k, tau, T)
+        .expect("params")
+        .with_paper_form(true);
+    // The 10 m step of the windup regression: the stern plane saturates.
+    let (log, _) = run_diving(&p, &mut literal, 10.0, 0.0, 0.5, 200.0);
+    let sb_inv = 1.0 / paper_s_z(&p).sb(&p);
+    let sigma0 = log[0].0;
+    let mut integral = 0.0;
+    for (i, &(sigma, e_hat, _)) in log.iter().enumerate() {
+        let eq39 = sb_inv / tau * (sigma - sigma0 + k * integral);
+        assert!(
+            (e_hat - eq39).abs() <= 1e-9 * eq39.abs().max(1.0),
+            "step {i}: e_hat {e_hat:e} vs eq. 39 {eq39:e}"
+        );
+        integral += T * sigma;
+    }
+    // On the nominal plant there is nothing to estimate: the default form keeps e_hat
+    // below 0.05 rad (the regression above); the literal one winds up past it.
+    let worst = log.iter().map(|l| l.1.abs()).fold(0.0, f64::max);
+    assert!(worst > 0.05, "the literal eq. 39 reached only {worst} rad");
+}
+
+#[test]
 fn ude_estimates_a_matched_disturbance() {
     let p = diving();
     let mut ude = UdeSmc::new(p, paper_s_z(&p), 1.0, 0.1, T).expect("params");

@@ -78,7 +78,9 @@ pub(crate) fn build(
     Ok(match spec {
         ControllerSpec::UdeSmc(c) => {
             let s = surface(key, c.surface, c.surface_lqr, nominal)?;
-            let ude = UdeSmc::new(*nominal, s, c.k, c.tau, period).map_err(|e| ctrl_err(key, e))?;
+            let ude = UdeSmc::new(*nominal, s, c.k, c.tau, period)
+                .map_err(|e| ctrl_err(key, e))?
+                .with_paper_form(c.paper_form);
             (Box::new(ude), Some(s.s))
         }
         ControllerSpec::Smc(c) => {

@@ -6,7 +6,7 @@ use fathom_control::{
     Controller, DivingPrefilter, FinLimits, Measurement, Plant, SteeringPrefilter,
 };
 use fathom_model::Plane;
-use fathom_scene::{ControllerSpec, Reference};
+use fathom_scene::{ControllerSpec, PrefilterStart, Reference};
 use nalgebra::{RowVector3, Vector3};
 
 use crate::SimError;
@@ -129,19 +129,23 @@ impl PlaneLoop {
         let reference = scene.reference.plane(plane);
         let omega = reference.and_then(Reference::prefilter_omega);
         let stepwise = reference.is_none_or(Reference::is_stepwise);
+        let guidance = Guidance::new(reference, &format!("reference.{plane}"), sc, world)?;
+        let spec_pf = scene.reference.prefilter;
+        let y0 = match (spec_pf.start, &guidance) {
+            (PrefilterStart::Reference, Guidance::Time(Some(r))) => r.at(0.0),
+            _ => x0[2],
+        };
         let prefilter = match plane {
-            Plane::Steering => Prefilter::Steering(SteeringPrefilter::new(
-                omega.unwrap_or(OMEGA_STEERING),
-                x0[2],
-                sc.nominal[plane],
-            )),
+            Plane::Steering => Prefilter::Steering(
+                SteeringPrefilter::new(omega.unwrap_or(OMEGA_STEERING), y0, sc.nominal[plane])
+                    .with_sway(spec_pf.sway),
+            ),
             Plane::Diving => Prefilter::Diving(DivingPrefilter::new(
                 omega.unwrap_or(OMEGA_DIVING),
-                x0[2],
+                y0,
                 scene.plant.speed,
             )),
         };
-        let guidance = Guidance::new(reference, &format!("reference.{plane}"), sc, world)?;
         let limits = FinLimits {
             max: spec.fin_max_or(sc.input_limit[plane]),
             rate: spec
@@ -163,7 +167,7 @@ impl PlaneLoop {
             u_cmd: 0.0,
             e: 0.0,
             command_override: None,
-            x_d: Vector3::new(0.0, 0.0, x0[2]),
+            x_d: Vector3::new(0.0, 0.0, y0),
             acc: PlaneAccumulator::new(scene.output.settle, period, limits.max, stepwise),
         })
     }

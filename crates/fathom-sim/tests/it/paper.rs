@@ -22,8 +22,8 @@ fn by<'a>(m: &'a [RunMetrics], name: &str) -> &'a RunMetrics {
 #[test]
 fn steering_ude_smc_beats_pid_under_current_and_uncertainty_without_chattering() {
     for file in [
-        "scenes/paper/steering_current_20.toml",
-        "scenes/paper/steering_current_40.toml",
+        "scenes/paper/steering_disturbance_20.toml",
+        "scenes/paper/steering_disturbance_40.toml",
     ] {
         let m = metrics(file);
         let (ude, smc, pid) = (
@@ -32,10 +32,10 @@ fn steering_ude_smc_beats_pid_under_current_and_uncertainty_without_chattering()
             by(&m, "pid").steering.as_ref().expect("steering"),
         );
         assert!(
-            ude.rms_error < 0.5 * pid.rms_error,
+            ude.rms_error_settled < 0.5 * pid.rms_error_settled,
             "{file}: UDE-SMC {} vs PID {}",
-            ude.rms_error,
-            pid.rms_error
+            ude.rms_error_settled,
+            pid.rms_error_settled
         );
         assert!(
             smc.control_total_variation > 100.0 * ude.control_total_variation,
@@ -83,18 +83,18 @@ fn diving_reaches_each_new_depth_in_about_40_s_with_the_fin_saturated() {
 #[test]
 fn diving_ude_smc_beats_pid_and_estimates_the_lumped_uncertainty() {
     for file in [
-        "scenes/paper/diving_current_20.toml",
-        "scenes/paper/diving_current_40.toml",
+        "scenes/paper/diving_disturbance_20.toml",
+        "scenes/paper/diving_disturbance_40.toml",
     ] {
         let m = metrics(file);
         let ude = by(&m, "ude-smc").diving.as_ref().expect("diving");
         let smc = by(&m, "smc").diving.as_ref().expect("diving");
         let pid = by(&m, "pid-tuned").diving.as_ref().expect("diving");
         assert!(
-            ude.rms_error < 0.2 * pid.rms_error,
+            ude.rms_error_settled < 0.2 * pid.rms_error_settled,
             "{file}: {} vs {}",
-            ude.rms_error,
-            pid.rms_error
+            ude.rms_error_settled,
+            pid.rms_error_settled
         );
         assert!(smc.control_total_variation > 100.0 * ude.control_total_variation);
         assert!(

@@ -171,7 +171,7 @@ fn a_scene_schedules_the_propeller_and_refuses_a_channel_a_controller_drives() {
 /// `regress::x_d_logged_one_control_period_ahead`: the CSV paired `x_d(t + T)` with `x(t)`
 /// (the prefilter's state after it stepped), so a tracking error computed from the CSV was
 /// not the one in the metrics. Now the RMS of `z - z_d` and `psi - psi_d` over the CSV rows
-/// is the metrics' `rms_error` (settling window 0, logging at the control rate).
+/// is the metrics' `rms_error_settled` (settling window 0, logging at the control rate).
 #[test]
 fn the_tracking_error_recomputed_from_the_csv_is_the_metrics_one() {
     let mut scene = scene_file("scenes/demo.toml");
@@ -212,7 +212,10 @@ fn the_tracking_error_recomputed_from_the_csv_is_the_metrics_one() {
         let (i, j) = (col(y), col(y_d));
         let sum: f64 = rows.iter().map(|r| (r[i] - r[j]).powi(2)).sum();
         let from_csv = (sum / rows.len() as f64).sqrt();
-        let metric = outcome.metrics[0].plane(plane).expect("plane").rms_error;
+        let metric = outcome.metrics[0]
+            .plane(plane)
+            .expect("plane")
+            .rms_error_settled;
         assert!(
             (from_csv - metric).abs() <= 1e-12 * metric.abs(),
             "{plane}: RMS from the CSV {from_csv}, metrics {metric}"

@@ -105,7 +105,7 @@ fn the_otter_heading_autopilots_track_their_turns() {
         // 45 and 75 deg turns on differential thrust in a current.
         // (the SMC without integral action carries a steady error in the current).
         let bound = if m.controller == "smc" { 10.0 } else { 3.0 };
-        let rms_deg = s.rms_error.to_degrees();
+        let rms_deg = s.rms_error_settled.to_degrees();
         assert!(rms_deg < bound, "{}: RMS {rms_deg} deg", m.controller);
     }
     // The input is the differential shaft speed, within the vessel's own limit.
@@ -221,9 +221,9 @@ fn the_bluerov2_heavy_holds_depth_and_heading_through_its_allocation() {
     let heading = m
         .plane(Plane::Steering)
         .expect("steering")
-        .rms_error
+        .rms_error_settled
         .to_degrees();
-    let depth = m.plane(Plane::Diving).expect("diving").rms_error;
+    let depth = m.plane(Plane::Diving).expect("diving").rms_error_settled;
     assert!(
         heading < 2.0 && depth < 0.05,
         "heading {heading} deg, depth {depth} m"
