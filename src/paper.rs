@@ -280,10 +280,14 @@ fn specs() -> Vec<Spec> {
 }
 
 fn study_specs() -> Vec<Spec> {
+    vec![tau_spec(), eq55_spec(), sway_spec(), offset_spec()]
+}
+
+/// `studies/tau_*`: UDE-SMC's tau on the 40 % disturbed conditions.
+fn tau_spec() -> Spec {
     use Metric::*;
-    let s = Plane::Steering;
-    let d = Plane::Diving;
-    let tau_rows = TAUS
+    let (s, d) = (Plane::Steering, Plane::Diving);
+    let rows = TAUS
         .iter()
         .map(|tau| {
             let set: &'static str = leak(format!("tau-{tau}"));
@@ -299,7 +303,30 @@ fn study_specs() -> Vec<Spec> {
             (vec![(*tau).to_owned()], cells)
         })
         .collect();
-    let eq55_rows = [(s, "studies/eq55_steering"), (d, "studies/eq55_diving")]
+    Spec {
+        id: "tau (s)",
+        labels: &[],
+        columns: &[
+            "steering RMS err, whole (deg)",
+            "steering RMS err, settled (deg)",
+            "steering RMS(e - e_hat) (rad)",
+            "diving RMS err, whole (m)",
+            "diving RMS err, settled (m)",
+            "diving RMS(e - e_hat) (rad)",
+            "diving TV (rad)",
+        ],
+        rows,
+    }
+}
+
+/// `studies/eq55_*`: SMC with and without the `S x_d_dot` term, nominal.
+fn eq55_spec() -> Spec {
+    use Metric::*;
+    let planes = [
+        (Plane::Steering, "studies/eq55_steering"),
+        (Plane::Diving, "studies/eq55_diving"),
+    ];
+    let rows = planes
         .into_iter()
         .flat_map(|(plane, scene)| {
             ["smc", "smc-eq55"].map(|set| {
@@ -310,7 +337,24 @@ fn study_specs() -> Vec<Spec> {
             })
         })
         .collect();
-    let sway_rows = [
+    Spec {
+        id: "eq. 55 plane",
+        labels: &["controller"],
+        columns: &[
+            "RMS err, whole (deg or m)",
+            "max err, whole",
+            "RMS err, settled",
+            "ss error",
+            "TV (rad)",
+        ],
+        rows,
+    }
+}
+
+/// `studies/no_sway` against `steering_nominal`: the steering reference with `v_d = 0`.
+fn sway_spec() -> Spec {
+    use Metric::*;
+    let rows = [
         ("steering_nominal", "computed"),
         ("studies/no_sway", "zero"),
     ]
@@ -318,13 +362,29 @@ fn study_specs() -> Vec<Spec> {
     .flat_map(|(scene, vd)| {
         ["ude-smc", "smc", "pid"].map(|set| {
             let cells = [RmsWhole, MaxWhole, RmsSettled, SteadyState]
-                .map(|m| cell(scene, set, s, m))
+                .map(|m| cell(scene, set, Plane::Steering, m))
                 .to_vec();
             (vec![vd.to_owned(), set.to_owned()], cells)
         })
     })
     .collect();
-    let offset_rows = ["ude-smc", "smc"]
+    Spec {
+        id: "v_d",
+        labels: &["controller"],
+        columns: &[
+            "RMS err, whole (deg)",
+            "max err, whole (deg)",
+            "RMS err, settled (deg)",
+            "ss error (deg)",
+        ],
+        rows,
+    }
+}
+
+/// `studies/heading_offset`: reaching the surface from a 10 deg initial heading error.
+fn offset_spec() -> Spec {
+    use Metric::*;
+    let rows = ["ude-smc", "smc"]
         .map(|set| {
             let cells = [
                 SigmaReach,
@@ -334,63 +394,24 @@ fn study_specs() -> Vec<Spec> {
                 RmsSettled,
                 TotalVariation,
             ]
-            .map(|m| cell("studies/heading_offset", set, s, m))
+            .map(|m| cell("studies/heading_offset", set, Plane::Steering, m))
             .to_vec();
             (vec![set.to_owned()], cells)
         })
         .to_vec();
-    vec![
-        Spec {
-            id: "tau (s)",
-            labels: &[],
-            columns: &[
-                "steering RMS err, whole (deg)",
-                "steering RMS err, settled (deg)",
-                "steering RMS(e - e_hat) (rad)",
-                "diving RMS err, whole (m)",
-                "diving RMS err, settled (m)",
-                "diving RMS(e - e_hat) (rad)",
-                "diving TV (rad)",
-            ],
-            rows: tau_rows,
-        },
-        Spec {
-            id: "eq. 55 plane",
-            labels: &["controller"],
-            columns: &[
-                "RMS err, whole (deg or m)",
-                "max err, whole",
-                "RMS err, settled",
-                "ss error",
-                "TV (rad)",
-            ],
-            rows: eq55_rows,
-        },
-        Spec {
-            id: "v_d",
-            labels: &["controller"],
-            columns: &[
-                "RMS err, whole (deg)",
-                "max err, whole (deg)",
-                "RMS err, settled (deg)",
-                "ss error (deg)",
-            ],
-            rows: sway_rows,
-        },
-        Spec {
-            id: "heading offset",
-            labels: &[],
-            columns: &[
-                "sigma reach time (s)",
-                "max abs sigma",
-                "RMS err, whole (deg)",
-                "max err, whole (deg)",
-                "RMS err, settled (deg)",
-                "TV (rad)",
-            ],
-            rows: offset_rows,
-        },
-    ]
+    Spec {
+        id: "heading offset",
+        labels: &[],
+        columns: &[
+            "sigma reach time (s)",
+            "max abs sigma",
+            "RMS err, whole (deg)",
+            "max err, whole (deg)",
+            "RMS err, settled (deg)",
+            "TV (rad)",
+        ],
+        rows,
+    }
 }
 
 /// Run every scene the tables name (each once, in-process, no files written) and fill the
