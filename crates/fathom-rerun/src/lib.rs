@@ -40,6 +40,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod decimate;
+
 use std::path::Path;
 
 use fathom_model::Plane;
@@ -53,6 +55,9 @@ use rerun::blueprint::{
 /// Rows per series (and per vehicle pose column) sent in one `send_columns` batch.
 const BATCH: usize = 4096;
 
+/// How far the drawn trajectory may pass from a pose it dropped, per axis (m).
+const TRAJECTORY_TOLERANCE: f64 = 0.01;
+
 /// v (steering) and theta (diving), which the seed paper does not plot, are kept on every
 /// fourth sample (5 Hz at the default 20 Hz): both move on time scales of seconds, and
 /// each row of a Rerun series costs the same whatever its value (docs/PERFORMANCE.md).
@@ -65,54 +70,62 @@ const PLANE_SERIES: usize = 7;
 /// One entity's scalars, buffered and sent as columns: `width` values per row (a row of
 /// two draws two lines in one view, as `[z, z_d]` and `[e, e_hat]` do).
 ///
-/// A one-value series drops the inside of a run of equal values (a step reference, a fin
-/// held at its limit): it keeps the first and the last row of the run, so the line drawn is
-/// the same and a piecewise-constant signal costs a few rows instead of one per sample.
+/// The plot series pass through a swinging door ([`decimate::Door`]): a row on the
+/// straight line between its neighbours, to a ten-thousandth of the series' range, is
+/// dropped, so a constant run costs its two ends and a step or a fin reaching its limit is
+/// kept; the line drawn differs from the full series by at most that tolerance. The range
+/// sensors' series keep every row.
 struct Buffer {
     path: String,
     width: usize,
     t: Vec<f64>,
     v: Vec<f64>,
-    /// The last value sent or buffered (one-value series).
-    last: Option<f64>,
-    /// The latest row equal to `last`, not yet buffered.
-    held: Option<(f64, f64)>,
+    door: Option<decimate::Door>,
 }
 
 impl Buffer {
-    fn new(path: String, width: usize) -> Self {
+    fn new(path: String, width: usize, decimate: bool) -> Self {
         Self {
             path,
             width,
             t: Vec::new(),
             v: Vec::new(),
-            last: None,
-            held: None,
+            door: decimate.then(|| decimate::Door::new(width)),
         }
     }
 
     /// Add a row; `v[..width]` at `t`.
     fn add(&mut self, t: f64, v: &[f64]) {
-        if self.width == 1 {
-            if self.last == Some(v[0]) {
-                self.held = Some((t, v[0]));
-                return;
+        let Buffer {
+            t: ts,
+            v: vs,
+            width,
+            door,
+            ..
+        } = self;
+        let row = &v[..*width];
+        match door {
+            Some(d) => d.offer(t, row, &mut |t, v| {
+                ts.push(t);
+                vs.extend_from_slice(v);
+            }),
+            None => {
+                ts.push(t);
+                vs.extend_from_slice(row);
             }
-            if let Some((th, vh)) = self.held.take() {
-                self.t.push(th);
-                self.v.push(vh);
-            }
-            self.last = Some(v[0]);
         }
-        self.t.push(t);
-        self.v.extend_from_slice(&v[..self.width]);
     }
 
     /// Buffer the held row (at the end of the run).
     fn release(&mut self) {
-        if let Some((th, vh)) = self.held.take() {
-            self.t.push(th);
-            self.v.push(vh);
+        let Buffer {
+            t: ts, v: vs, door, ..
+        } = self;
+        if let Some(d) = door {
+            d.finish(&mut |t, v| {
+                ts.push(t);
+                vs.extend_from_slice(v);
+            });
         }
     }
 }
@@ -132,8 +145,10 @@ struct RunSlots {
     /// First series of the range sensors (one per sensor, a value per beam).
     sensors: Option<usize>,
     poses: Poses,
+    /// The path's points kept so far, and the door that drops those on a straight line to
+    /// within [`TRAJECTORY_TOLERANCE`].
     trajectory: Vec<[f32; 3]>,
-    last_traj_t: f64,
+    path_door: decimate::Door,
     /// The previous sample had contact forces drawn (so the next without clears them).
     touching: bool,
     /// The run's colour in every view.
@@ -590,7 +605,7 @@ impl Recorder for RerunRecorder {
                 sensors: None,
                 poses: Poses::default(),
                 trajectory: Vec::new(),
-                last_traj_t: f64::NEG_INFINITY,
+                path_door: decimate::Door::absolute(3, TRAJECTORY_TOLERANCE),
                 touching: false,
                 colour: [r, g, b],
                 samples: 0,
@@ -632,7 +647,7 @@ impl Recorder for RerunRecorder {
                             )
                             .map_err(backend)?;
                     }
-                    self.series.push(Buffer::new(path, width));
+                    self.series.push(Buffer::new(path, width, true));
                 }
             }
             if !self.sensors.is_empty() {
@@ -657,7 +672,7 @@ impl Recorder for RerunRecorder {
                                 .with_colors(vec![rerun::Color::from_rgb(r, g, b); n]),
                         )
                         .map_err(backend)?;
-                    self.series.push(Buffer::new(path, n));
+                    self.series.push(Buffer::new(path, n, false));
                 }
             }
             self.runs.push(slots);
@@ -699,11 +714,10 @@ impl Recorder for RerunRecorder {
             slots.poses.quaternion.push(rerun::Quaternion::from_xyzw([
                 qx as f32, qy as f32, qz as f32, qw as f32,
             ]));
-            // Keep a point every 0.5 s for the trajectory.
-            if s.t - slots.last_traj_t >= 0.5 {
-                slots.last_traj_t = s.t;
-                slots.trajectory.push(pos);
-            }
+            let path = &mut slots.trajectory;
+            slots.path_door.offer(s.t, &[x, y, z], &mut |_, p| {
+                path.push([p[0] as f32, p[1] as f32, p[2] as f32]);
+            });
             if slots.poses.t.len() >= BATCH {
                 self.flush_poses(i)?;
             }
@@ -725,6 +739,11 @@ impl Recorder for RerunRecorder {
         }
         for i in 0..self.runs.len() {
             self.flush_poses(i)?;
+            let run = &mut self.runs[i];
+            let path = &mut run.trajectory;
+            run.path_door.finish(&mut |_, p| {
+                path.push([p[0] as f32, p[1] as f32, p[2] as f32]);
+            });
             let run = &self.runs[i];
             if !run.trajectory.is_empty() {
                 self.rec
@@ -871,9 +890,10 @@ mod tests {
     }
 
     #[test]
-    fn runs_of_equal_values_keep_their_ends_and_draw_the_same_line() {
-        // A step reference and a saturating fin, sampled at 20 Hz for 100 s.
-        let signals: [fn(f64) -> f64; 3] = [
+    fn the_decimated_series_draws_the_same_line_within_its_tolerance() {
+        // A step reference, a saturating fin, a sine and a slow drift at round-off level,
+        // sampled at 20 Hz for 100 s.
+        let signals: [fn(f64) -> f64; 4] = [
             |t| {
                 if t < 30.0 {
                     10.0
@@ -885,30 +905,60 @@ mod tests {
             },
             |t| (0.1 * t).sin().clamp(-0.5, 0.5),
             |t| (0.3 * t).cos(),
+            |t| 20.0 + 1e-9 * (7.0 * t).sin() + if t > 10.0 { 5.0 } else { 0.0 },
         ];
         for (k, f) in signals.iter().enumerate() {
-            let mut b = Buffer::new("x".into(), 1);
+            let mut b = Buffer::new("x".into(), 1, true);
             let times: Vec<f64> = (0..=2000).map(|i| i as f64 * 0.05).collect();
             for &t in &times {
                 b.add(t, &[f(t)]);
             }
             b.release();
+            let (lo, hi) = times
+                .iter()
+                .map(|&t| f(t))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+                    (l.min(x), h.max(x))
+                });
+            let tol = super::decimate::Door::RELATIVE * (hi - lo);
             for &t in &times {
                 let drawn = interp(&b.t, &b.v, t);
                 assert!(
-                    (drawn - f(t)).abs() < 1e-12,
-                    "signal {k} at t = {t}: {drawn}"
+                    (drawn - f(t)).abs() <= tol * (1.0 + 1e-9) + 1e-12,
+                    "signal {k} at t = {t}: {drawn} vs {}",
+                    f(t)
                 );
             }
+            // The ends and every corner are kept.
+            assert_eq!(b.t.first().map(|t| t.to_bits()), Some(0f64.to_bits()));
+            assert_eq!(b.t.last().map(|t| t.to_bits()), Some(100f64.to_bits()));
             match k {
                 0 => assert_eq!(b.t.len(), 6, "two rows per constant piece"),
-                2 => assert_eq!(
-                    b.t.len(),
-                    times.len(),
-                    "nothing dropped from a varying signal"
-                ),
-                _ => assert!(b.t.len() < times.len()),
+                // Before the step the wobble is all the range there is, so it is kept; once
+                // the series has moved by 5, a wobble of 1e-9 is dropped.
+                3 => assert!(b.t.len() <= 205, "{} rows", b.t.len()),
+                _ => assert!(b.t.len() < times.len() / 2, "{} rows", b.t.len()),
             }
         }
+    }
+
+    #[test]
+    fn a_two_value_row_is_kept_when_either_value_bends() {
+        let mut b = Buffer::new("x".into(), 2, true);
+        for i in 0..=100 {
+            let t = f64::from(i) * 0.1;
+            // The first value is a straight line, the second bends at t = 5.
+            b.add(t, &[t, if t < 5.0 { 0.0 } else { t - 5.0 }]);
+        }
+        b.release();
+        assert_eq!(b.t.len(), 3, "{:?}", b.t);
+        assert_eq!(b.t[1].to_bits(), 5f64.to_bits());
+        // A component without a value throughout (no estimate) does not keep rows.
+        let mut b = Buffer::new("x".into(), 2, true);
+        for i in 0..=100 {
+            b.add(f64::from(i), &[1.0, f64::NAN]);
+        }
+        b.release();
+        assert_eq!(b.t.len(), 2);
     }
 }

@@ -88,8 +88,10 @@ fn recording_decodes_with_the_expected_entities_and_rows() {
                 rows.keys().collect::<Vec<_>>()
             );
         }
-        // One row per sample, plus the static styling row.
-        assert_eq!(rows[&format!("/plots/diving/z/{run}")], samples_per_run + 1);
+        // At most one row per sample (the swinging door drops what lies on the line), plus
+        // the static styling row; the held depth of 5 s is a few rows.
+        let z = rows[&format!("/plots/diving/z/{run}")];
+        assert!((3..=samples_per_run + 1).contains(&z), "{z} rows");
     }
     assert!(
         rows.contains_key("/plots/diving/sigma/ude-smc")

@@ -188,7 +188,74 @@ struct Segment {
     peak_beyond: f64,
     last_outside: f64,
     saturated: f64,
-    samples: Vec<(f64, f64)>,
+    tail: TailMean,
+}
+
+/// The mean of `|error|` over the last 10 % of a segment whose end is not known yet, in
+/// memory bounded by [`TailMean::MAX_BLOCKS`]: samples are kept from `0.9 t + 0.1 start` on
+/// (the earliest the tail of any later end can begin), one per block while they fit, then
+/// in blocks of 2, 4, ... samples (pairs merged), so a segment longer than about
+/// `10 MAX_BLOCKS` control periods has its tail's start rounded to a block.
+#[derive(Debug, Clone)]
+struct TailMean {
+    /// `(t of the first sample, t of the last, sum, count)` per block, in time order.
+    blocks: std::collections::VecDeque<(f64, f64, f64, u64)>,
+    block: u64,
+}
+
+impl TailMean {
+    /// The most blocks kept (8192, 256 KiB: exact for tails up to that many samples, a
+    /// segment of 820 s at 100 Hz).
+    const MAX_BLOCKS: usize = 1 << 13;
+
+    fn new() -> Self {
+        Self {
+            blocks: std::collections::VecDeque::new(),
+            block: 1,
+        }
+    }
+
+    /// Add the sample `x` at `t` of a segment that started at `start`.
+    fn push(&mut self, start: f64, t: f64, x: f64) {
+        match self.blocks.back_mut() {
+            Some(b) if b.3 < self.block => {
+                b.1 = t;
+                b.2 += x;
+                b.3 += 1;
+            }
+            _ => self.blocks.push_back((t, t, x, 1)),
+        }
+        let earliest = t - 0.1 * (t - start);
+        while self.blocks.front().is_some_and(|b| b.1 < earliest) {
+            self.blocks.pop_front();
+        }
+        if self.blocks.len() > Self::MAX_BLOCKS {
+            self.merge();
+        }
+    }
+
+    /// Halve the number of blocks by merging neighbours.
+    fn merge(&mut self) {
+        let old = std::mem::take(&mut self.blocks);
+        let mut it = old.into_iter();
+        while let Some(a) = it.next() {
+            self.blocks.push_back(match it.next() {
+                Some(b) => (a.0, b.1, a.2 + b.2, a.3 + b.3),
+                None => a,
+            });
+        }
+        self.block *= 2;
+    }
+
+    /// The mean over the blocks that start at or after `from`; NaN if none.
+    fn mean_from(&self, from: f64) -> f64 {
+        let (sum, n) = self
+            .blocks
+            .iter()
+            .filter(|b| b.0 >= from)
+            .fold((0.0, 0), |(s, n), b| (s + b.2, n + b.3));
+        if n == 0 { f64::NAN } else { sum / n as f64 }
+    }
 }
 
 /// The reaching of the sliding surface from `sigma(0)` (first segment only).
@@ -276,7 +343,7 @@ impl PlaneAccumulator {
                 peak_beyond: 0.0,
                 last_outside: t,
                 saturated: 0.0,
-                samples: Vec::new(),
+                tail: TailMean::new(),
             });
         }
         self.last_ref = Some(y_ref);
@@ -299,14 +366,16 @@ impl PlaneAccumulator {
         }
         // Steady-state error: against the raw target for steps, the prefiltered reference
         // for a continuous one (a sine's raw reference leads by the prefilter's phase lag).
-        seg.samples.push((
+        let start = seg.start;
+        seg.tail.push(
+            start,
             t,
             if self.stepwise {
                 err.abs()
             } else {
                 track.abs()
             },
-        ));
+        );
         self.iae += track.abs() * self.period;
         self.energy += u * u * self.period;
         if let Some(prev) = self.last_u {
@@ -358,18 +427,7 @@ impl PlaneAccumulator {
                     f64::NAN
                 });
             }
-            let tail_from = end - 0.1 * (end - s.start);
-            let tail: Vec<f64> = s
-                .samples
-                .iter()
-                .filter(|(t, _)| *t >= tail_from)
-                .map(|(_, e)| *e)
-                .collect();
-            steady.push(if tail.is_empty() {
-                f64::NAN
-            } else {
-                tail.iter().sum::<f64>() / tail.len() as f64
-            });
+            steady.push(s.tail.mean_from(end - 0.1 * (end - s.start)));
         }
         PlaneMetrics {
             rms_error_whole: (self.sum_sq_whole / n).sqrt(),
@@ -401,5 +459,47 @@ impl PlaneAccumulator {
                 f64::NAN
             },
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::TailMean;
+
+    /// The tail mean as the whole list of samples gives it.
+    fn naive(samples: &[(f64, f64)], from: f64) -> f64 {
+        let tail: Vec<f64> = samples
+            .iter()
+            .filter(|(t, _)| *t >= from)
+            .map(|s| s.1)
+            .collect();
+        tail.iter().sum::<f64>() / tail.len() as f64
+    }
+
+    fn run(n: usize) -> (TailMean, Vec<(f64, f64)>, f64) {
+        let (start, dt) = (3.0, 0.05);
+        let mut tail = TailMean::new();
+        let mut all = Vec::new();
+        for k in 0..n {
+            let t = start + k as f64 * dt;
+            let x = (0.37 * k as f64).sin().abs() + 1e-3 * k as f64;
+            tail.push(start, t, x);
+            all.push((t, x));
+        }
+        let end = start + n as f64 * dt;
+        (tail, all, end - 0.1 * (end - start))
+    }
+
+    #[test]
+    fn the_tail_mean_is_exact_while_the_tail_fits_and_bounded_after() {
+        let (tail, all, from) = run(80_000);
+        assert!(tail.blocks.len() <= TailMean::MAX_BLOCKS);
+        assert_eq!(tail.mean_from(from).to_bits(), naive(&all, from).to_bits());
+        // 2 million samples: a tail of 200 000 in blocks of 32; the memory stays bounded
+        // and the mean moves by less than a block's share.
+        let (tail, all, from) = run(2_000_000);
+        assert!(tail.blocks.len() <= TailMean::MAX_BLOCKS && tail.block > 1);
+        let (got, want) = (tail.mean_from(from), naive(&all, from));
+        assert!((got - want).abs() < 1e-4 * want, "{got} vs {want}");
     }
 }
