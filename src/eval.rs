@@ -14,6 +14,7 @@ use std::path::PathBuf;
 use clap::Args;
 use fathom_model::vehicles::KindVisitor;
 use fathom_model::{BuiltIn, Current, Physics, StateVector};
+use rayon::prelude::*;
 
 use crate::failure::{Failure, bad_input};
 use crate::vehicle::VehicleKind;
@@ -50,7 +51,7 @@ struct Eval<'a> {
 }
 
 impl KindVisitor for Eval<'_> {
-    type Output = Result<String, Failure>;
+    type Output = Result<Vec<Vec<u8>>, Failure>;
     fn visit<V: BuiltIn>(self) -> Self::Output {
         let v = V::build(V::Params::default(), &self.physics).map_err(Failure::input)?;
         eval_csv(&v, &self.physics, self.label, self.text)
@@ -71,8 +72,8 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
         text: &text,
     })?;
     let mut stdout = std::io::stdout().lock();
-    stdout
-        .write_all(out.as_bytes())
+    out.iter()
+        .try_for_each(|part| stdout.write_all(part))
         .and_then(|()| stdout.flush())
         .map_err(|e| Failure::run(anyhow::anyhow!("cannot write to standard output: {e}")))
 }
@@ -188,13 +189,14 @@ fn read_header(rdr: &mut csv::Reader<&[u8]>, label: &str) -> Result<Vec<String>,
     Ok(header)
 }
 
-/// Evaluate every row; returns the whole output or the first error (naming line and column).
+/// Evaluate every row, in parts on every core; returns the output (its parts in order) or
+/// the first error in the file (naming line and column).
 pub fn eval_csv<V: BuiltIn>(
     vehicle: &V,
     physics: &Physics,
     label: &str,
     text: &str,
-) -> Result<String, Failure> {
+) -> Result<Vec<Vec<u8>>, Failure> {
     if text.trim().is_empty() {
         return Err(bad_input(format!(
             "{label}: the file is empty; expected a header row naming the columns {}",
@@ -203,36 +205,27 @@ pub fn eval_csv<V: BuiltIn>(
     }
     let mut rdr = csv::ReaderBuilder::new()
         .flexible(true)
-        .trim(csv::Trim::All)
+        .trim(csv::Trim::Headers)
         .from_reader(text.as_bytes());
     let header = read_header(&mut rdr, label)?;
     let layout = Layout::of::<V>(&header, label)?;
-    let mut rows_vehicle = RowVehicle {
-        vehicle: vehicle.clone(),
-        values: Vec::new(),
+    let file = File {
+        header: &header,
+        layout: &layout,
+        label,
+        physics,
     };
-    let mut out = String::new();
     let names: Vec<String> = V::STATE_NAMES.iter().map(|n| format!("xdot_{n}")).collect();
-    out.push_str(&names.join(","));
-    out.push('\n');
-    let mut rows = 0usize;
-    for record in rdr.records() {
-        let record = record.map_err(|e| bad_input(format!("{label}: {e}")))?;
-        let line = record.position().map_or(rows + 2, |p| p.line() as usize);
-        if record.len() == 1 && record.get(0) == Some("") {
-            continue; // a blank line
-        }
-        let row = Row {
-            record: &record,
-            header: &header,
-            label,
-            line,
-        };
-        let xdot = row.eval(vehicle, &layout, &mut rows_vehicle, physics)?;
-        let fields: Vec<String> = xdot.as_slice().iter().map(|v| format!("{v:e}")).collect();
-        out.push_str(&fields.join(","));
-        out.push('\n');
-        rows += 1;
+    let mut out = vec![format!("{}\n", names.join(",")).into_bytes()];
+    let mut rows = 0;
+    for part in body_parts(text)
+        .par_iter()
+        .map(|&(start_line, body)| file.eval_part(vehicle, start_line, body))
+        .collect::<Vec<_>>()
+    {
+        let (bytes, n) = part?;
+        out.push(bytes);
+        rows += n;
     }
     if rows == 0 {
         return Err(bad_input(format!(
@@ -242,9 +235,112 @@ pub fn eval_csv<V: BuiltIn>(
     Ok(out)
 }
 
+/// The data rows after the header, as `(line number of the first, text)` parts for the
+/// threads: cut at line ends into about 8 parts per core when the file is large and has
+/// no quoted field (which could hold a line end); else one part.
+fn body_parts(text: &str) -> Vec<(usize, &str)> {
+    let simple = !text.contains('"') && !text.lines().next().is_some_and(|l| l.trim().is_empty());
+    let Some(header_end) = text.find('\n').filter(|_| simple) else {
+        return vec![(0, text)];
+    };
+    let body = &text[header_end + 1..];
+    let parts = if body.len() < 1 << 18 {
+        1
+    } else {
+        8 * rayon::current_num_threads()
+    };
+    let mut cuts = Vec::with_capacity(parts);
+    let mut from = 0;
+    while from < body.len() {
+        let to = (from + body.len().div_ceil(parts)).min(body.len());
+        let to = body[to..].find('\n').map_or(body.len(), |i| to + i + 1);
+        cuts.push(&body[from..to]);
+        from = to;
+    }
+    // Each part's first line number: the line ends before it, counted in parallel.
+    let ends: Vec<usize> = cuts
+        .par_iter()
+        .map(|c| c.bytes().filter(|&b| b == b'\n').count())
+        .collect();
+    let mut line = 2;
+    cuts.into_iter()
+        .zip(ends)
+        .map(|(c, n)| {
+            let part = (line, c);
+            line += n;
+            part
+        })
+        .collect()
+}
+
+/// What every part of one file shares.
+struct File<'a> {
+    header: &'a [String],
+    layout: &'a Layout,
+    label: &'a str,
+    physics: &'a Physics,
+}
+
+impl File<'_> {
+    /// Evaluate the rows of `body`, whose first line is line `start_line` of the file (0:
+    /// `body` is the whole file, header included): the output text and the number of rows,
+    /// or the first error (naming line and column).
+    fn eval_part<V: BuiltIn>(
+        &self,
+        vehicle: &V,
+        start_line: usize,
+        body: &str,
+    ) -> Result<(Vec<u8>, usize), Failure> {
+        let label = self.label;
+        let mut rdr = csv::ReaderBuilder::new()
+            .flexible(true)
+            .has_headers(start_line == 0)
+            .trim(csv::Trim::Headers)
+            .from_reader(body.as_bytes());
+        let first = if start_line == 0 { 1 } else { start_line };
+        let mut rows_vehicle = RowVehicle {
+            vehicle: vehicle.clone(),
+            values: Vec::new(),
+        };
+        // About 24 bytes per output number; the input's size is a fair first guess.
+        let mut out: Vec<u8> = Vec::with_capacity(body.len());
+        let mut number = zmij::Buffer::new();
+        let mut record = csv::ByteRecord::new();
+        let mut rows = 0usize;
+        while rdr
+            .read_byte_record(&mut record)
+            .map_err(|e| bad_input(format!("{label}: {e}")))?
+        {
+            let line = record
+                .position()
+                .map_or(first + rows, |p| first + p.line() as usize - 1);
+            if record.len() == 1 && record.get(0).is_some_and(|f| f.trim_ascii().is_empty()) {
+                continue; // a blank line
+            }
+            let row = Row {
+                record: &record,
+                header: self.header,
+                label,
+                line,
+            };
+            let xdot = row.eval(vehicle, self.layout, &mut rows_vehicle, self.physics)?;
+            // The shortest text that parses back to the same f64 (zmij, Schubfach).
+            for (i, v) in xdot.as_slice().iter().enumerate() {
+                if i > 0 {
+                    out.push(b',');
+                }
+                out.extend_from_slice(number.format(*v).as_bytes());
+            }
+            out.push(b'\n');
+            rows += 1;
+        }
+        Ok((out, rows))
+    }
+}
+
 /// One data row of the file.
 struct Row<'a> {
-    record: &'a csv::StringRecord,
+    record: &'a csv::ByteRecord,
     header: &'a [String],
     label: &'a str,
     line: usize,
@@ -253,12 +349,17 @@ struct Row<'a> {
 impl Row<'_> {
     /// The number in column `col`, or an error naming the line and the column.
     fn value(&self, col: usize) -> Result<f64, Failure> {
-        let raw = self.record.get(col).unwrap_or("");
-        match raw.parse::<f64>() {
+        let raw = self.record.get(col).unwrap_or(b"").trim_ascii();
+        // lexical-core parses the bytes as Rust's `str::parse` would (correctly rounded),
+        // without the UTF-8 check and faster.
+        match lexical_core::parse::<f64>(raw) {
             Ok(v) if v.is_finite() => Ok(v),
             _ => Err(bad_input(format!(
-                "{} line {}, column `{}`: `{raw}` is not a finite number",
-                self.label, self.line, self.header[col]
+                "{} line {}, column `{}`: `{}` is not a finite number",
+                self.label,
+                self.line,
+                self.header[col],
+                String::from_utf8_lossy(raw)
             ))),
         }
     }

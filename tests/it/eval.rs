@@ -73,9 +73,24 @@ fn eval_output_reads_back_as_the_same_f64() {
     let a = stdout(&run(fathom()
         .args(["eval", "--vehicle", "nps-auv2", "--input"])
         .arg(&path)));
-    let (_, rows) = parse(&a);
-    let text: Vec<String> = rows[0].iter().map(|v| format!("{v:e}")).collect();
-    assert_eq!(a.lines().nth(1).expect("row"), text.join(","));
+    // Every printed number has the fewest significant digits that parse back to the same
+    // f64 (the digits of Rust's shortest `{:e}`), whichever notation it is written in.
+    let digits = |s: &str| -> String {
+        let mantissa = s.split(['e', 'E']).next().unwrap_or("");
+        let d: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+        d.trim_start_matches('0').trim_end_matches('0').to_owned()
+    };
+    for line in a.lines().skip(1) {
+        for field in line.split(',') {
+            let v: f64 = field.parse().expect("a number");
+            assert_eq!(
+                digits(field),
+                digits(&format!("{v:e}")),
+                "`{field}` for {v:e}"
+            );
+        }
+    }
+    assert_eq!(a.lines().count(), 101);
 }
 
 /// One bad input: what the file holds, and the words the error must contain.
@@ -173,4 +188,41 @@ fn eval_rejects_a_state_outside_the_model() {
         "{}",
         stderr(&out)
     );
+}
+
+#[test]
+fn a_large_file_is_evaluated_in_parts_with_the_same_rows_and_lines() {
+    // 4000 rows (about 2 MB, so several parts on every core): the reference rows 40 times.
+    let path = reference_dir().join("npsauv_xdot.csv");
+    let text = std::fs::read_to_string(&path).expect("reference");
+    let (header, body) = text.split_once('\n').expect("header");
+    let big = format!("{header}\n{}", body.repeat(40));
+    let dir = scratch("eval-large");
+    let file = dir.join("large.csv");
+    std::fs::write(&file, &big).expect("write");
+    let one = stdout(&run(fathom()
+        .args(["eval", "--vehicle", "nps-auv2", "--input"])
+        .arg(&path)));
+    let many = stdout(&run(fathom()
+        .args(["eval", "--vehicle", "nps-auv2", "--input"])
+        .arg(&file)));
+    let (head, rows) = one.split_once('\n').expect("output");
+    assert_eq!(
+        many,
+        format!("{head}\n{}", rows.repeat(40)),
+        "the parts join in order"
+    );
+    // A bad cell deep in the file is reported at its own line.
+    let mut lines: Vec<&str> = big.lines().collect();
+    let mut fields: Vec<&str> = lines[2345].split(',').collect();
+    fields[1] = "oops"; // column v
+    let bad_line = fields.join(",");
+    lines[2345] = &bad_line;
+    std::fs::write(&file, lines.join("\n")).expect("write");
+    let out = run(fathom()
+        .args(["eval", "--vehicle", "nps-auv2", "--input"])
+        .arg(&file));
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("line 2346, column `v`"), "{err}");
 }
