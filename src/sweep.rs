@@ -13,7 +13,9 @@ use plotters::prelude::*;
 
 use crate::failure::{Failure, bad_input};
 use crate::run::load_scene;
-use fathom::output::{OutputSet, write_atomic};
+use fathom::output::OutputSet;
+
+mod partial;
 
 /// Run a scene many times: every controller set x uncertainty level x seed, in parallel.
 ///
@@ -59,6 +61,10 @@ pub struct SweepArgs {
     /// No progress bar and no summary.
     #[arg(long)]
     quiet: bool,
+    /// Continue an interrupted sweep from the rows its partial results file holds (the same
+    /// scene and settings; a cut last row is run again).
+    #[arg(long)]
+    resume: bool,
 }
 
 /// Join the results of shards into one sweep: results, summary and plots.
@@ -132,21 +138,17 @@ impl Provenance {
     }
 }
 
-/// A shard's results: its provenance line, then the results table.
-fn write_shard(
-    path: &Path,
-    provenance: &Provenance,
-    columns: &[String],
-    rows: &[Row],
-) -> anyhow::Result<()> {
-    let line = serde_json::to_string(provenance)?;
-    let mut bytes = format!("{PROVENANCE_PREFIX}{line}\n").into_bytes();
-    bytes.extend(results_csv(columns, rows)?);
-    write_atomic(path, &bytes)
-}
-
 /// The results table as CSV text.
 fn results_csv(columns: &[String], rows: &[Row]) -> anyhow::Result<Vec<u8>> {
+    let mut out = header_record(columns)?;
+    for r in rows {
+        out.extend(row_record(r)?);
+    }
+    Ok(out)
+}
+
+/// The header line of a results table.
+fn header_record(columns: &[String]) -> anyhow::Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(
         FIXED
@@ -154,18 +156,44 @@ fn results_csv(columns: &[String], rows: &[Row]) -> anyhow::Result<Vec<u8>> {
             .map(|s| s.to_string())
             .chain(columns.iter().cloned()),
     )?;
-    for r in rows {
-        let mut rec = vec![
-            r.run.index.to_string(),
-            r.run.controller.clone(),
-            fmt(r.run.uncertainty),
-            r.run.seed.to_string(),
-            r.failure.clone(),
-        ];
-        rec.extend(r.values.iter().map(|v| fmt(*v)));
-        w.write_record(rec)?;
-    }
     Ok(w.into_inner()?)
+}
+
+/// One row of a results table, as a CSV line.
+fn row_record(r: &Row) -> anyhow::Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut rec = vec![
+        r.run.index.to_string(),
+        r.run.controller.clone(),
+        fmt(r.run.uncertainty),
+        r.run.seed.to_string(),
+        r.failure.clone(),
+    ];
+    rec.extend(r.values.iter().map(|v| fmt(*v)));
+    w.write_record(rec)?;
+    Ok(w.into_inner()?)
+}
+
+/// The values of metric column `k` of a results file per (controller, uncertainty), in the
+/// order they first appear: one column at a time, so a sweep of any size is summarised
+/// without holding its rows.
+fn column_groups(path: &Path, k: usize) -> anyhow::Result<Vec<((String, f64), Vec<f64>)>> {
+    let mut r = csv::ReaderBuilder::new().comment(Some(b'#')).from_path(path)?;
+    let mut out: Vec<((String, f64), Vec<f64>)> = Vec::new();
+    let mut rec = csv::StringRecord::new();
+    let num = |s: Option<&str>| s.filter(|s| !s.is_empty()).map_or(Ok(f64::NAN), str::parse);
+    while r.read_record(&mut rec)? {
+        let (c, u) = (rec.get(1).unwrap_or(""), num(rec.get(2))?);
+        let v = num(rec.get(FIXED.len() + k))?;
+        match out
+            .iter_mut()
+            .find(|(g, _)| g.0 == c && g.1.to_bits() == u.to_bits())
+        {
+            Some((_, vs)) => vs.push(v),
+            None => out.push(((c.to_owned(), u), vec![v])),
+        }
+    }
+    Ok(out)
 }
 
 /// Read a results table back: its metric columns and rows.
@@ -269,7 +297,7 @@ fn box_plots(
     outputs: &mut OutputSet,
     dir: &Path,
     columns: &[String],
-    rows: &[Row],
+    groups_of: &dyn Fn(usize) -> anyhow::Result<Vec<((String, f64), Vec<f64>)>>,
 ) -> anyhow::Result<usize> {
     let colours = [
         RGBColor(230, 120, 30),
@@ -278,18 +306,15 @@ fn box_plots(
         RGBColor(200, 60, 160),
         RGBColor(150, 150, 40),
     ];
-    let controllers: Vec<String> = {
-        let mut c: Vec<String> = Vec::new();
-        for r in rows {
-            if !c.contains(&r.run.controller) {
-                c.push(r.run.controller.clone());
-            }
-        }
-        c
-    };
     let mut n = 0;
     for (k, metric) in columns.iter().enumerate() {
-        let groups = sweep::groups(rows, k);
+        let groups = groups_of(k)?;
+        let mut controllers: Vec<&str> = Vec::new();
+        for ((c, _), _) in &groups {
+            if !controllers.contains(&c.as_str()) {
+                controllers.push(c);
+            }
+        }
         let stats: Vec<(String, usize, [f64; 6])> = groups
             .iter()
             .filter_map(|((c, u), vs)| {
@@ -368,13 +393,23 @@ fn box_plots(
     Ok(n)
 }
 
-/// Results, summary and plots of a complete sweep into `dir`.
-fn write_all(dir: &Path, columns: &[String], rows: &[Row]) -> anyhow::Result<(PathBuf, usize)> {
+/// Results, summary and plots of a complete sweep into `dir`; `write_results` writes the
+/// results table into the file it is given.
+fn write_all(
+    dir: &Path,
+    columns: &[String],
+    write_results: impl FnOnce(&Path) -> anyhow::Result<()>,
+) -> anyhow::Result<(PathBuf, usize)> {
     let mut outputs = OutputSet::new();
-    outputs.write(&dir.join("results.csv"), &results_csv(columns, rows)?)?;
-    let summary = sweep::summary(rows, columns);
+    let results = outputs.add(&dir.join("results.csv"))?;
+    write_results(&results)?;
+    let groups_of = |k: usize| column_groups(&results, k);
+    let mut summary = Vec::new();
+    for (k, metric) in columns.iter().enumerate() {
+        summary.extend(sweep::summary_of(metric, groups_of(k)?));
+    }
     outputs.write(&dir.join("summary.csv"), &summary_csv(&summary)?)?;
-    let plots = box_plots(&mut outputs, &dir.join("plots"), columns, rows)?;
+    let plots = box_plots(&mut outputs, &dir.join("plots"), columns, &groups_of)?;
     outputs.commit(true)?;
     Ok((dir.to_path_buf(), plots))
 }
@@ -418,7 +453,8 @@ fn plan_of(
     Ok((plan, shard))
 }
 
-/// Run `fathom sweep`.
+/// Run `fathom sweep`: the runs stream into a partial results file as they complete (see
+/// [`partial`]), which becomes the results file, summary and plots when the last is done.
 pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let (source, mut scene) = load_scene(&args.scene)?;
     if let Some(d) = args.duration {
@@ -427,7 +463,8 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
             .map_err(|e| bad_input(format!("--duration: {e}")))?;
     }
     let (plan, shard) = plan_of(args, &scene)?;
-    let runs = plan.shard(shard.unwrap_or(Shard::ALL));
+    let shard = shard.unwrap_or(Shard::ALL);
+    let runs = plan.shard(shard);
     let dir = args
         .output
         .clone()
@@ -437,79 +474,119 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         let s = sweep::run_scene(&scene, first).map_err(Failure::run)?;
         crate::run::build(&source, &s)?;
     }
-
-    let stop = Arc::new(AtomicBool::new(false));
-    {
-        let stop = stop.clone();
-        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed));
-    }
-    let bar = if args.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
-        indicatif::ProgressBar::hidden()
+    let columns = sweep::metric_columns(&scene);
+    let target = if shard.count > 1 {
+        dir.join(format!("results.shard-{}-of-{}.csv", shard.index, shard.count))
     } else {
-        let b = indicatif::ProgressBar::new(runs.len() as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} sweep [{bar:40}] {pos}/{len} runs ({eta})",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b
+        dir.join("results.csv")
     };
+    let mut provenance = Provenance {
+        fathom: env!("CARGO_PKG_VERSION").to_owned(),
+        scene: fingerprint(source.text.as_bytes()),
+        settings: serde_json::json!({
+            "seeds": args.seeds,
+            "first_seed": args.first_seed,
+            "uncertainty": args.uncertainty,
+            "controllers": plan.controllers,
+            "duration": scene.simulation.duration,
+        }),
+        shard: (shard.index, shard.count),
+        rows: 0,
+    };
+    let mut part = partial::Partial::open(&target, &provenance, &columns, &runs, args.resume)?;
+    let resumed = part.rows;
+    let stop = stop_on_ctrl_c();
+    let bar = progress_bar(args.quiet, runs.len(), resumed);
     let started = Instant::now();
-    let rows =
-        sweep::sweep(&scene, &runs, args.threads, &stop, &|| bar.inc(1)).map_err(Failure::run)?;
+    let mut sink = |rows: &[Row]| {
+        part.append(rows).map_err(|e| fathom_sim::SimError::Scene {
+            key: "output".into(),
+            message: format!("{}: {e}", target.display()),
+        })
+    };
+    sweep::sweep_into(&scene, &runs[resumed..], args.threads, &stop, &|| bar.inc(1), &mut sink)
+        .map_err(Failure::run)?;
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
-    if stop.load(Ordering::Relaxed) {
+    if part.rows < runs.len() {
         return Err(Failure::run(anyhow::anyhow!(
-            "interrupted: no results written (a sweep's files are written only when it is complete)"
+            "interrupted after {} of {} runs: {} keeps them; run the same command with --resume              to continue",
+            part.rows,
+            runs.len(),
+            part.path().display()
         )));
     }
-    let columns = sweep::metric_columns(&scene);
-    let failed = rows.iter().filter(|r| !r.failure.is_empty()).count();
-    match shard {
-        Some(s) if s.count > 1 => {
-            let path = dir.join(format!("results.shard-{}-of-{}.csv", s.index, s.count));
-            let settings = serde_json::json!({
-                "seeds": args.seeds,
-                "first_seed": args.first_seed,
-                "uncertainty": args.uncertainty,
-                "controllers": plan.controllers,
-                "duration": scene.simulation.duration,
-            });
-            let provenance = Provenance {
-                fathom: env!("CARGO_PKG_VERSION").to_owned(),
-                scene: fingerprint(source.text.as_bytes()),
-                settings,
-                shard: (s.index, s.count),
-                rows: rows.len(),
-            };
-            write_shard(&path, &provenance, &columns, &rows).map_err(Failure::run)?;
-            if !args.quiet {
-                println!(
-                    "{}: shard {}/{}: {} runs in {wall:.1} s ({failed} stopped early); wrote {}",
-                    scene.name,
-                    s.index,
-                    s.count,
-                    rows.len(),
-                    path.display()
-                );
-            }
+    let failed = failures_in(part.path())?;
+    let done = runs.len() - resumed;
+    let quiet = args.quiet;
+    if shard.count > 1 {
+        provenance.rows = runs.len();
+        let line = serde_json::to_string(&provenance).map_err(|e| Failure::run(anyhow::Error::from(e)))?;
+        let mut set = OutputSet::new();
+        let tmp = set.add(&target).map_err(Failure::run)?;
+        part.finish(&tmp, &format!("{PROVENANCE_PREFIX}{line}\n"))
+            .map_err(Failure::run)?;
+        set.commit(true).map_err(Failure::run)?;
+        if !quiet {
+            println!(
+                "{}: shard {}/{}: {done} runs in {wall:.1} s ({failed} stopped early); wrote {}",
+                scene.name,
+                shard.index,
+                shard.count,
+                target.display()
+            );
         }
-        _ => {
-            let (dir, plots) = write_all(&dir, &columns, &rows).map_err(Failure::run)?;
-            if !args.quiet {
-                println!(
-                    "{}: {} runs of {} s in {wall:.1} s ({failed} stopped early); wrote {}/results.csv, summary.csv and {plots} box plots in plots/",
-                    scene.name,
-                    rows.len(),
-                    scene.simulation.duration,
-                    dir.display()
-                );
-            }
+    } else {
+        let (dir, plots) = write_all(&dir, &columns, |path| part.finish(path, ""))
+            .map_err(Failure::run)?;
+        if !quiet {
+            println!(
+                "{}: {done} runs of {} s in {wall:.1} s ({failed} stopped early); wrote {}/results.csv, summary.csv and {plots} box plots in plots/",
+                scene.name,
+                scene.simulation.duration,
+                dir.display()
+            );
         }
     }
     Ok(())
+}
+
+/// The rows of a results file whose run stopped early.
+fn failures_in(path: &Path) -> Result<usize, Failure> {
+    let mut r = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_path(path)
+        .map_err(|e| Failure::run(anyhow::Error::from(e)))?;
+    let mut n = 0;
+    for rec in r.records() {
+        let rec = rec.map_err(|e| Failure::run(anyhow::Error::from(e)))?;
+        n += usize::from(!rec.get(4).unwrap_or("").is_empty());
+    }
+    Ok(n)
+}
+
+/// A flag Ctrl-C sets (the sweep stops after its current chunk).
+fn stop_on_ctrl_c() -> Arc<AtomicBool> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
+    stop
+}
+
+/// The sweep's progress bar (hidden when quiet or not on a terminal), `done` runs already.
+fn progress_bar(quiet: bool, runs: usize, done: usize) -> indicatif::ProgressBar {
+    if quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        return indicatif::ProgressBar::hidden();
+    }
+    let b = indicatif::ProgressBar::new(runs as u64);
+    b.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} sweep [{bar:40}] {pos}/{len} runs ({eta})",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    b.set_position(done as u64);
+    b
 }
 
 /// The provenance line of a shard file, checked against its rows.
@@ -585,7 +662,10 @@ pub fn merge(args: &MergeArgs) -> Result<(), Failure> {
     same_sweep(args, &provenances)?;
     let columns = columns.unwrap_or_default();
     let rows = sweep::merge(shards).map_err(|e| bad_input(e.to_string()))?;
-    let (dir, plots) = write_all(&args.output, &columns, &rows)
+    let (dir, plots) = write_all(&args.output, &columns, |path| {
+        std::fs::write(path, results_csv(&columns, &rows)?)?;
+        Ok(())
+    })
         .with_context(|| format!("writing into {}", args.output.display()))
         .map_err(Failure::run)?;
     println!(

@@ -139,3 +139,77 @@ fn sweep_and_run_report_a_controller_that_cannot_be_designed_alike() {
         stderr(&run_out)
     );
 }
+
+/// A sweep of 120 short runs on one thread: its partial file grows 32 rows at a time.
+fn long_sweep(dir: &std::path::Path) -> std::process::Command {
+    let mut cmd = fathom();
+    cmd.args([
+        "sweep",
+        SCENE,
+        "--seeds",
+        "60",
+        "--uncertainty",
+        "0,40",
+        "--duration",
+        "60",
+        "--controllers",
+        "pid",
+        "--threads",
+        "1",
+        "--quiet",
+        "-o",
+    ])
+    .arg(dir)
+    .current_dir(repo());
+    cmd
+}
+
+#[test]
+fn a_killed_sweep_resumes_to_the_files_of_an_uninterrupted_one() {
+    let dir = scratch("resume");
+    let whole = dir.join("whole");
+    let out = run(&mut long_sweep(&whole));
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(!whole.join("results.partial.csv").exists(), "removed when done");
+
+    // Kill a second sweep once its partial file holds some rows.
+    let cut = dir.join("cut");
+    let partial = cut.join("results.partial.csv");
+    let mut child = long_sweep(&cut).spawn().expect("spawn");
+    let start = std::time::Instant::now();
+    loop {
+        let lines = std::fs::read_to_string(&partial).map_or(0, |t| t.lines().count());
+        if lines > 2 || start.elapsed().as_secs() > 120 {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    let mut text = std::fs::read_to_string(&partial).expect("a partial file is left");
+    assert!(text.starts_with("# fathom-partial "), "{}", &text[..40]);
+    let kept = text.lines().count() - 2;
+    assert!(kept < 120, "killed before the end ({kept} rows)");
+    // A row cut in the middle by the kill is dropped on resume.
+    text.push_str("999,pid,4");
+    std::fs::write(&partial, &text).expect("write");
+    assert!(!cut.join("results.csv").exists(), "no results file for a cut sweep");
+
+    // Without --resume the partial file is not overwritten.
+    let out = run(&mut long_sweep(&cut));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--resume"), "{}", stderr(&out));
+    // Another sweep cannot resume it.
+    let out = run(long_sweep(&cut).args(["--first-seed", "5", "--resume"]));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("results.partial.csv:1"), "{}", stderr(&out));
+
+    let out = run(long_sweep(&cut).arg("--resume"));
+    assert!(out.status.success(), "{}", stderr(&out));
+    for f in ["results.csv", "summary.csv", "plots/steering_iae.svg"] {
+        let a = std::fs::read(whole.join(f)).expect("whole");
+        let b = std::fs::read(cut.join(f)).expect("resumed");
+        assert!(a == b, "{f} differs between the whole sweep and the resumed one");
+    }
+    assert!(!partial.exists());
+}

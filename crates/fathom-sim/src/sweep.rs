@@ -272,6 +272,25 @@ pub fn sweep(
     stop: &AtomicBool,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<Row>, SimError> {
+    let mut rows = Vec::with_capacity(runs.len());
+    sweep_into(base, runs, threads, stop, progress, &mut |chunk| {
+        rows.extend_from_slice(chunk);
+        Ok(())
+    })?;
+    Ok(rows)
+}
+
+/// As [`sweep`], handing the rows to `sink` as they complete, in order, a chunk at a time
+/// (a few dozen runs per thread), so a sweep of any size holds only one chunk: the caller
+/// can stream them to disk. Stops between chunks when `stop` is set or `sink` fails.
+pub fn sweep_into(
+    base: &Scene,
+    runs: &[SweepRun],
+    threads: Option<usize>,
+    stop: &AtomicBool,
+    progress: &(dyn Fn() + Sync),
+    sink: &mut dyn FnMut(&[Row]) -> Result<(), SimError>,
+) -> Result<(), SimError> {
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         builder = builder.num_threads(n);
@@ -280,15 +299,23 @@ pub fn sweep(
         key: "threads".into(),
         message: e.to_string(),
     })?;
-    pool.install(|| {
-        runs.par_iter()
-            .map(|r| {
-                let row = run_one(base, r, stop);
-                progress();
-                row
-            })
-            .collect()
-    })
+    let chunk = 32 * pool.current_num_threads();
+    for part in runs.chunks(chunk) {
+        if stop.load(std::sync::atomic::Ordering::Relaxed) {
+            break;
+        }
+        let rows = pool.install(|| {
+            part.par_iter()
+                .map(|r| {
+                    let row = run_one(base, r, stop);
+                    progress();
+                    row
+                })
+                .collect::<Result<Vec<Row>, SimError>>()
+        })?;
+        sink(&rows)?;
+    }
+    Ok(())
 }
 
 /// One line of the summary: a metric's median and 95th percentile over the seeds of one
@@ -350,25 +377,33 @@ pub fn groups(rows: &[Row], k: usize) -> Vec<((String, f64), Vec<f64>)> {
 
 /// The summary of every metric column.
 pub fn summary(rows: &[Row], columns: &[String]) -> Vec<SummaryRow> {
-    let mut out = Vec::new();
-    for (k, metric) in columns.iter().enumerate() {
-        for ((controller, uncertainty), vs) in groups(rows, k) {
+    columns
+        .iter()
+        .enumerate()
+        .flat_map(|(k, metric)| summary_of(metric, groups(rows, k)))
+        .collect()
+}
+
+/// The summary lines of one metric from its values per (controller, uncertainty).
+pub fn summary_of(metric: &str, groups: Vec<((String, f64), Vec<f64>)>) -> Vec<SummaryRow> {
+    groups
+        .into_iter()
+        .map(|((controller, uncertainty), vs)| {
             let mut finite: Vec<f64> = vs.iter().copied().filter(|v| !v.is_nan()).collect();
             finite.sort_by(f64::total_cmp);
-            out.push(SummaryRow {
+            SummaryRow {
                 controller,
                 uncertainty,
-                metric: metric.clone(),
+                metric: metric.to_owned(),
                 n: finite.len(),
                 nan: vs.len() - finite.len(),
                 median: quantile(&finite, 0.5),
                 p95: quantile(&finite, 0.95),
                 min: finite.first().copied().unwrap_or(f64::NAN),
                 max: finite.last().copied().unwrap_or(f64::NAN),
-            });
-        }
-    }
-    out
+            }
+        })
+        .collect()
 }
 
 /// Why shards do not merge.
