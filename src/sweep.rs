@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use anyhow::Context;
 use clap::Args;
-use fathom_sim::sweep::{self, Row, Shard, SummaryRow, SweepPlan, SweepRun};
+use fathom_sim::sweep::{self, Groups, Row, Shard, SummaryRow, SweepPlan, SweepRun};
 use plotters::prelude::*;
 
 use crate::failure::{Failure, bad_input};
@@ -177,9 +177,11 @@ fn row_record(r: &Row) -> anyhow::Result<Vec<u8>> {
 /// The values of metric column `k` of a results file per (controller, uncertainty), in the
 /// order they first appear: one column at a time, so a sweep of any size is summarised
 /// without holding its rows.
-fn column_groups(path: &Path, k: usize) -> anyhow::Result<Vec<((String, f64), Vec<f64>)>> {
-    let mut r = csv::ReaderBuilder::new().comment(Some(b'#')).from_path(path)?;
-    let mut out: Vec<((String, f64), Vec<f64>)> = Vec::new();
+fn column_groups(path: &Path, k: usize) -> anyhow::Result<Groups> {
+    let mut r = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_path(path)?;
+    let mut out: Groups = Vec::new();
     let mut rec = csv::StringRecord::new();
     let num = |s: Option<&str>| s.filter(|s| !s.is_empty()).map_or(Ok(f64::NAN), str::parse);
     while r.read_record(&mut rec)? {
@@ -297,7 +299,7 @@ fn box_plots(
     outputs: &mut OutputSet,
     dir: &Path,
     columns: &[String],
-    groups_of: &dyn Fn(usize) -> anyhow::Result<Vec<((String, f64), Vec<f64>)>>,
+    groups_of: &dyn Fn(usize) -> anyhow::Result<Groups>,
 ) -> anyhow::Result<usize> {
     let colours = [
         RGBColor(230, 120, 30),
@@ -476,7 +478,10 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     }
     let columns = sweep::metric_columns(&scene);
     let target = if shard.count > 1 {
-        dir.join(format!("results.shard-{}-of-{}.csv", shard.index, shard.count))
+        dir.join(format!(
+            "results.shard-{}-of-{}.csv",
+            shard.index, shard.count
+        ))
     } else {
         dir.join("results.csv")
     };
@@ -504,8 +509,15 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
             message: format!("{}: {e}", target.display()),
         })
     };
-    sweep::sweep_into(&scene, &runs[resumed..], args.threads, &stop, &|| bar.inc(1), &mut sink)
-        .map_err(Failure::run)?;
+    sweep::sweep_into(
+        &scene,
+        &runs[resumed..],
+        args.threads,
+        &stop,
+        &|| bar.inc(1),
+        &mut sink,
+    )
+    .map_err(Failure::run)?;
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
     if part.rows < runs.len() {
@@ -521,7 +533,8 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let quiet = args.quiet;
     if shard.count > 1 {
         provenance.rows = runs.len();
-        let line = serde_json::to_string(&provenance).map_err(|e| Failure::run(anyhow::Error::from(e)))?;
+        let line =
+            serde_json::to_string(&provenance).map_err(|e| Failure::run(anyhow::Error::from(e)))?;
         let mut set = OutputSet::new();
         let tmp = set.add(&target).map_err(Failure::run)?;
         part.finish(&tmp, &format!("{PROVENANCE_PREFIX}{line}\n"))
@@ -537,8 +550,8 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
             );
         }
     } else {
-        let (dir, plots) = write_all(&dir, &columns, |path| part.finish(path, ""))
-            .map_err(Failure::run)?;
+        let (dir, plots) =
+            write_all(&dir, &columns, |path| part.finish(path, "")).map_err(Failure::run)?;
         if !quiet {
             println!(
                 "{}: {done} runs of {} s in {wall:.1} s ({failed} stopped early); wrote {}/results.csv, summary.csv and {plots} box plots in plots/",
@@ -666,8 +679,8 @@ pub fn merge(args: &MergeArgs) -> Result<(), Failure> {
         std::fs::write(path, results_csv(&columns, &rows)?)?;
         Ok(())
     })
-        .with_context(|| format!("writing into {}", args.output.display()))
-        .map_err(Failure::run)?;
+    .with_context(|| format!("writing into {}", args.output.display()))
+    .map_err(Failure::run)?;
     println!(
         "merged {} shards, {} runs; wrote {}/results.csv, summary.csv and {plots} box plots",
         args.shards.len(),

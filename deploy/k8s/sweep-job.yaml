@@ -36,7 +36,7 @@ spec:
             - -c
             - >-
               fathom sweep "$FATHOM_SCENE" $FATHOM_SWEEP_ARGS
-              --shard "$JOB_COMPLETION_INDEX/$SHARDS" -o /results --quiet
+              --shard "$JOB_COMPLETION_INDEX/$SHARDS" -o /results --quiet --resume
           resources:
             requests:
               cpu: "1"

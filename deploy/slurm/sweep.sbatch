@@ -24,5 +24,7 @@ shift 2
 : "${SLURM_ARRAY_TASK_ID:?submit this script as a job array: sbatch --array=0-(N-1)}"
 count="${SLURM_ARRAY_TASK_COUNT:?}"
 index=$((SLURM_ARRAY_TASK_ID - ${SLURM_ARRAY_TASK_MIN:-0}))
-exec "${FATHOM:-fathom}" sweep "$scene" --shard "$index/$count" -o "$out" --quiet \
+# --resume: a task that was preempted and requeued continues from the rows its shard's
+# partial file holds (a first start has none and runs the shard from its beginning).
+exec "${FATHOM:-fathom}" sweep "$scene" --shard "$index/$count" -o "$out" --quiet --resume \
   --threads "${SLURM_CPUS_PER_TASK:-1}" "$@"

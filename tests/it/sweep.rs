@@ -170,7 +170,10 @@ fn a_killed_sweep_resumes_to_the_files_of_an_uninterrupted_one() {
     let whole = dir.join("whole");
     let out = run(&mut long_sweep(&whole));
     assert!(out.status.success(), "{}", stderr(&out));
-    assert!(!whole.join("results.partial.csv").exists(), "removed when done");
+    assert!(
+        !whole.join("results.partial.csv").exists(),
+        "removed when done"
+    );
 
     // Kill a second sweep once its partial file holds some rows.
     let cut = dir.join("cut");
@@ -193,7 +196,10 @@ fn a_killed_sweep_resumes_to_the_files_of_an_uninterrupted_one() {
     // A row cut in the middle by the kill is dropped on resume.
     text.push_str("999,pid,4");
     std::fs::write(&partial, &text).expect("write");
-    assert!(!cut.join("results.csv").exists(), "no results file for a cut sweep");
+    assert!(
+        !cut.join("results.csv").exists(),
+        "no results file for a cut sweep"
+    );
 
     // Without --resume the partial file is not overwritten.
     let out = run(&mut long_sweep(&cut));
@@ -202,14 +208,21 @@ fn a_killed_sweep_resumes_to_the_files_of_an_uninterrupted_one() {
     // Another sweep cannot resume it.
     let out = run(long_sweep(&cut).args(["--first-seed", "5", "--resume"]));
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("results.partial.csv:1"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("results.partial.csv:1"),
+        "{}",
+        stderr(&out)
+    );
 
     let out = run(long_sweep(&cut).arg("--resume"));
     assert!(out.status.success(), "{}", stderr(&out));
     for f in ["results.csv", "summary.csv", "plots/steering_iae.svg"] {
         let a = std::fs::read(whole.join(f)).expect("whole");
         let b = std::fs::read(cut.join(f)).expect("resumed");
-        assert!(a == b, "{f} differs between the whole sweep and the resumed one");
+        assert!(
+            a == b,
+            "{f} differs between the whole sweep and the resumed one"
+        );
     }
     assert!(!partial.exists());
 }

@@ -122,6 +122,8 @@ impl Slopes<'_> {
     /// of the held row `(tp, p)` and of every row before it; the slopes that leave are put
     /// in `next`.
     fn pass(self, (ta, a): (f64, &[f64]), (tp, p): (f64, &[f64]), (t, v): (f64, &[f64])) -> bool {
+        // One division per row and time, not per component and bound.
+        let (to_p, to_v) = (1.0 / (tp - ta), 1.0 / (t - ta));
         for c in 0..a.len() {
             let (a, p, v) = (a[c], p[c], v[c]);
             if a.is_nan() || p.is_nan() || v.is_nan() {
@@ -137,9 +139,9 @@ impl Slopes<'_> {
                 Tolerance::Absolute(tol) => tol,
             };
             let (lo, hi) = self.slopes[c];
-            let lo = lo.max((p - tol - a) / (tp - ta));
-            let hi = hi.min((p + tol - a) / (tp - ta));
-            let slope = (v - a) / (t - ta);
+            let lo = lo.max((p - tol - a) * to_p);
+            let hi = hi.min((p + tol - a) * to_p);
+            let slope = (v - a) * to_v;
             if !(lo <= slope && slope <= hi) {
                 return false;
             }

@@ -357,10 +357,13 @@ pub fn quantile(sorted: &[f64], q: f64) -> f64 {
     }
 }
 
+/// A metric's values per (controller, uncertainty), in the order they first appear.
+pub type Groups = Vec<((String, f64), Vec<f64>)>;
+
 /// The values of `metric` (column `k`) per (controller, uncertainty), in the order they
 /// first appear in `rows`.
-pub fn groups(rows: &[Row], k: usize) -> Vec<((String, f64), Vec<f64>)> {
-    let mut out: Vec<((String, f64), Vec<f64>)> = Vec::new();
+pub fn groups(rows: &[Row], k: usize) -> Groups {
+    let mut out: Groups = Vec::new();
     for r in rows {
         let key = (r.run.controller.clone(), r.run.uncertainty);
         let v = r.values.get(k).copied().unwrap_or(f64::NAN);
@@ -385,7 +388,7 @@ pub fn summary(rows: &[Row], columns: &[String]) -> Vec<SummaryRow> {
 }
 
 /// The summary lines of one metric from its values per (controller, uncertainty).
-pub fn summary_of(metric: &str, groups: Vec<((String, f64), Vec<f64>)>) -> Vec<SummaryRow> {
+pub fn summary_of(metric: &str, groups: Groups) -> Vec<SummaryRow> {
     groups
         .into_iter()
         .map(|((controller, uncertainty), vs)| {

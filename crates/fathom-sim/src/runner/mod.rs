@@ -337,7 +337,10 @@ impl Run {
     /// A control instant of station keeping: the wrench, through the allocation, held on
     /// the thrusters' command channels.
     fn keep_station(&mut self, t: f64) {
-        if let (Some(st), Some(v)) = (self.station.as_mut(), self.plant.vehicle()) {
+        let Some(st) = self.station.as_mut() else {
+            return;
+        };
+        if let Some(v) = self.plant.vehicle() {
             let tau = st.wrench(t, &v);
             self.plant.hold_wrench(tau);
         }
@@ -380,6 +383,9 @@ impl Run {
     }
 
     fn log(&self, t: f64, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
+        if recorders.is_empty() {
+            return Ok(()); // a sweep's run: nothing to build the sample for
+        }
         let sample = self.sample_at(t);
         self.record(&sample, recorders)
     }
@@ -482,7 +488,10 @@ impl Run {
             };
             return self.stop_at(failure, false, recorders);
         }
-        if let (Some(w), Some(v)) = (self.world.as_mut(), self.plant.vehicle()) {
+        // The pose is built only for a world to follow (it is not free).
+        if let Some(w) = self.world.as_mut()
+            && let Some(v) = self.plant.vehicle()
+        {
             let hit = world_sync::follow(w, &v, t, &self.name, recorders, &mut self.collisions)?;
             if let Some(failure) = hit {
                 return self.stop_at(failure, true, recorders);
