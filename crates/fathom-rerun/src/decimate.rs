@@ -10,23 +10,45 @@
 //! spanned so far, so a series that has not moved yet is kept exactly; a path in space
 //! (the trajectory) takes an absolute one.
 
-/// The door of one series of `width` components.
+/// The most components a door takes (a plot row of two lines, a point in space).
+pub(crate) const MAX_WIDTH: usize = 3;
+
+/// A row: its time and up to [`MAX_WIDTH`] values.
+#[derive(Debug, Clone, Copy)]
+struct Point {
+    t: f64,
+    v: [f64; MAX_WIDTH],
+}
+
+impl Point {
+    fn new(t: f64, v: &[f64]) -> Self {
+        let mut p = Self {
+            t,
+            v: [0.0; MAX_WIDTH],
+        };
+        p.v[..v.len()].copy_from_slice(v);
+        p
+    }
+}
+
+/// The door of one series of `width` (at most [`MAX_WIDTH`]) components.
 #[derive(Debug, Clone)]
 pub(crate) struct Door {
+    width: usize,
     /// The tolerance: a fraction of each component's range (`relative`) or a length.
     tolerance: Tolerance,
     /// Per component: the smallest and largest finite value seen.
-    range: Vec<(f64, f64)>,
+    range: [(f64, f64); MAX_WIDTH],
     /// The last kept row.
-    anchor: Option<(f64, Vec<f64>)>,
+    anchor: Option<Point>,
     /// The latest row, not yet kept.
-    held: Option<(f64, Vec<f64>)>,
+    held: Option<Point>,
     /// Per component: the slopes from the anchor that pass within the tolerance of every
     /// row between the anchor and `held`.
-    slopes: Vec<(f64, f64)>,
-    /// Scratch for the slopes a new row would leave.
-    next: Vec<(f64, f64)>,
+    slopes: [(f64, f64); MAX_WIDTH],
 }
+
+const OPEN: (f64, f64) = (f64::NEG_INFINITY, f64::INFINITY);
 
 impl Door {
     /// The tolerance as a fraction of each component's range so far (1e-4: a tenth of a
@@ -44,58 +66,90 @@ impl Door {
     }
 
     fn with(width: usize, tolerance: Tolerance) -> Self {
+        assert!(
+            width <= MAX_WIDTH,
+            "a door takes at most {MAX_WIDTH} components"
+        );
         Self {
+            width,
             tolerance,
-            range: vec![(f64::INFINITY, f64::NEG_INFINITY); width],
+            range: [(f64::INFINITY, f64::NEG_INFINITY); MAX_WIDTH],
             anchor: None,
             held: None,
-            slopes: vec![(f64::NEG_INFINITY, f64::INFINITY); width],
-            next: vec![(0.0, 0.0); width],
+            slopes: [OPEN; MAX_WIDTH],
         }
     }
 
-    /// Offer the row `v` at `t` (times increasing); `keep` is called with each row to keep.
+    /// Offer the row `v` (`width` values) at `t` (times increasing); `keep` is called with
+    /// each row to keep.
     pub fn offer(&mut self, t: f64, v: &[f64], keep: &mut impl FnMut(f64, &[f64])) {
-        for (r, &x) in self.range.iter_mut().zip(v) {
+        let w = self.width;
+        for (r, &x) in self.range[..w].iter_mut().zip(v) {
             if x.is_finite() {
                 *r = (r.0.min(x), r.1.max(x));
             }
         }
-        let Some((ta, a)) = &self.anchor else {
-            keep(t, v);
-            self.anchor = Some((t, v.to_vec()));
+        let n = Point::new(t, &v[..w]);
+        let Some(a) = self.anchor else {
+            keep(t, &v[..w]);
+            self.anchor = Some(n);
             return;
         };
-        let Some((tp, p)) = &self.held else {
-            self.held = Some((t, v.to_vec()));
+        let Some(p) = self.held else {
+            self.held = Some(n);
             return;
         };
-        let door = Slopes {
-            tolerance: self.tolerance,
-            range: &self.range,
-            slopes: &self.slopes,
-            next: &mut self.next,
-        };
-        if door.pass((*ta, a), (*tp, p), (t, v)) {
-            std::mem::swap(&mut self.slopes, &mut self.next);
-            let held = self.held.as_mut().expect("held is set");
-            held.0 = t;
-            held.1.copy_from_slice(v);
-        } else {
-            let (tp, p) = self.held.take().expect("held is set");
-            keep(tp, &p);
-            self.anchor = Some((tp, p));
-            self.slopes.fill((f64::NEG_INFINITY, f64::INFINITY));
-            self.held = Some((t, v.to_vec()));
+        match self.pass(&a, &p, &n) {
+            Some(slopes) => {
+                self.slopes = slopes;
+                self.held = Some(n);
+            }
+            None => {
+                keep(p.t, &p.v[..w]);
+                self.anchor = Some(p);
+                self.slopes = [OPEN; MAX_WIDTH];
+                self.held = Some(n);
+            }
         }
+    }
+
+    /// The slopes that remain if the line from the anchor `a` to `n` passes within the
+    /// tolerance of the held row `p` and of every row before it; none if it does not.
+    fn pass(&self, a: &Point, p: &Point, n: &Point) -> Option<[(f64, f64); MAX_WIDTH]> {
+        // One division per row and time, not per component and bound.
+        let (to_p, to_n) = (1.0 / (p.t - a.t), 1.0 / (n.t - a.t));
+        let mut next = self.slopes;
+        for c in 0..self.width {
+            let (a, p, v) = (a.v[c], p.v[c], n.v[c]);
+            if a.is_nan() || p.is_nan() || v.is_nan() {
+                // A component without a value (no estimate) passes only if it never has one.
+                if !(a.is_nan() && p.is_nan() && v.is_nan()) {
+                    return None;
+                }
+                continue;
+            }
+            let tol = match self.tolerance {
+                Tolerance::Relative(f) => f * (self.range[c].1 - self.range[c].0),
+                Tolerance::Absolute(tol) => tol,
+            };
+            let (lo, hi) = next[c];
+            let lo = lo.max((p - tol - a) * to_p);
+            let hi = hi.min((p + tol - a) * to_p);
+            let slope = (v - a) * to_n;
+            if !(lo <= slope && slope <= hi) {
+                return None;
+            }
+            next[c] = (lo, hi);
+        }
+        Some(next)
     }
 
     /// Keep the held row (the end of the series or of a batch that must be complete).
     pub fn finish(&mut self, keep: &mut impl FnMut(f64, &[f64])) {
-        if let Some((tp, p)) = self.held.take() {
-            keep(tp, &p);
-            self.anchor = Some((tp, p));
-            self.slopes.fill((f64::NEG_INFINITY, f64::INFINITY));
+        if let Some(p) = self.held.take() {
+            keep(p.t, &p.v[..self.width]);
+            self.anchor = Some(p);
+            self.slopes = [OPEN; MAX_WIDTH];
         }
     }
 }
@@ -107,46 +161,4 @@ enum Tolerance {
     Relative(f64),
     /// This much, in the components' unit.
     Absolute(f64),
-}
-
-/// The door's state a new row is tested against.
-struct Slopes<'a> {
-    tolerance: Tolerance,
-    range: &'a [(f64, f64)],
-    slopes: &'a [(f64, f64)],
-    next: &'a mut [(f64, f64)],
-}
-
-impl Slopes<'_> {
-    /// Whether the line from the anchor `(ta, a)` to `(t, v)` passes within the tolerance
-    /// of the held row `(tp, p)` and of every row before it; the slopes that leave are put
-    /// in `next`.
-    fn pass(self, (ta, a): (f64, &[f64]), (tp, p): (f64, &[f64]), (t, v): (f64, &[f64])) -> bool {
-        // One division per row and time, not per component and bound.
-        let (to_p, to_v) = (1.0 / (tp - ta), 1.0 / (t - ta));
-        for c in 0..a.len() {
-            let (a, p, v) = (a[c], p[c], v[c]);
-            if a.is_nan() || p.is_nan() || v.is_nan() {
-                // A component without a value (no estimate) passes only if it never has one.
-                if !(a.is_nan() && p.is_nan() && v.is_nan()) {
-                    return false;
-                }
-                self.next[c] = self.slopes[c];
-                continue;
-            }
-            let tol = match self.tolerance {
-                Tolerance::Relative(f) => f * (self.range[c].1 - self.range[c].0),
-                Tolerance::Absolute(tol) => tol,
-            };
-            let (lo, hi) = self.slopes[c];
-            let lo = lo.max((p - tol - a) * to_p);
-            let hi = hi.min((p + tol - a) * to_p);
-            let slope = (v - a) * to_v;
-            if !(lo <= slope && slope <= hi) {
-                return false;
-            }
-            self.next[c] = (lo, hi);
-        }
-        true
-    }
 }

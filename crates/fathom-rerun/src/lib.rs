@@ -90,7 +90,7 @@ impl Buffer {
             width,
             t: Vec::new(),
             v: Vec::new(),
-            door: decimate.then(|| decimate::Door::new(width)),
+            door: (decimate && width <= decimate::MAX_WIDTH).then(|| decimate::Door::new(width)),
         }
     }
 
