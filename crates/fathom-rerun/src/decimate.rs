@@ -119,7 +119,7 @@ impl Door {
         // One division per row and time, not per component and bound.
         let (to_p, to_n) = (1.0 / (p.t - a.t), 1.0 / (n.t - a.t));
         let mut next = self.slopes;
-        for c in 0..self.width {
+        for (c, slot) in next[..self.width].iter_mut().enumerate() {
             let (a, p, v) = (a.v[c], p.v[c], n.v[c]);
             if a.is_nan() || p.is_nan() || v.is_nan() {
                 // A component without a value (no estimate) passes only if it never has one.
@@ -132,14 +132,14 @@ impl Door {
                 Tolerance::Relative(f) => f * (self.range[c].1 - self.range[c].0),
                 Tolerance::Absolute(tol) => tol,
             };
-            let (lo, hi) = next[c];
+            let (lo, hi) = *slot;
             let lo = lo.max((p - tol - a) * to_p);
             let hi = hi.min((p + tol - a) * to_p);
             let slope = (v - a) * to_n;
             if !(lo <= slope && slope <= hi) {
                 return None;
             }
-            next[c] = (lo, hi);
+            *slot = (lo, hi);
         }
         Some(next)
     }
