@@ -96,13 +96,18 @@ fn ude_equals_eq_39_while_unsaturated() {
     let mut ude = UdeSmc::new(p, paper_s_z(&p), k, tau, T).expect("params");
     // A 1 m step keeps the stern plane far from its 0.5 rad limit.
     let (log, _) = run_diving(&p, &mut ude, 1.0, 0.0, 10.0, 60.0);
-    let sb_inv = 1.0 / paper_s_z(&p).sb(&p);
+    assert_eq_39(&log, 1.0 / paper_s_z(&p).sb(&p), tau, k, |_| 1e-12);
+}
+
+/// Every logged `e_hat` equals eq. 39, `(S b)^-1 / tau (sigma - sigma(0) + K int sigma)`
+/// (the integral as the rectangle sum), within `tol(eq39)`.
+fn assert_eq_39(log: &[(f64, f64, f64)], sb_inv: f64, tau: f64, k: f64, tol: impl Fn(f64) -> f64) {
     let sigma0 = log[0].0;
     let mut integral = 0.0;
     for (i, &(sigma, e_hat, _)) in log.iter().enumerate() {
         let eq39 = sb_inv / tau * (sigma - sigma0 + k * integral);
         assert!(
-            (e_hat - eq39).abs() < 1e-12,
+            (e_hat - eq39).abs() <= tol(eq39),
             "step {i}: e_hat {e_hat:e} vs eq. 39 {eq39:e}"
         );
         integral += T * sigma;
@@ -139,17 +144,9 @@ fn ude_paper_form_is_eq_39_through_saturation_and_winds_up() {
         .with_paper_form(true);
     // The 10 m step of the windup regression: the stern plane saturates.
     let (log, _) = run_diving(&p, &mut literal, 10.0, 0.0, 0.5, 200.0);
-    let sb_inv = 1.0 / paper_s_z(&p).sb(&p);
-    let sigma0 = log[0].0;
-    let mut integral = 0.0;
-    for (i, &(sigma, e_hat, _)) in log.iter().enumerate() {
-        let eq39 = sb_inv / tau * (sigma - sigma0 + k * integral);
-        assert!(
-            (e_hat - eq39).abs() <= 1e-9 * eq39.abs().max(1.0),
-            "step {i}: e_hat {e_hat:e} vs eq. 39 {eq39:e}"
-        );
-        integral += T * sigma;
-    }
+    assert_eq_39(&log, 1.0 / paper_s_z(&p).sb(&p), tau, k, |eq39| {
+        1e-9 * eq39.abs().max(1.0)
+    });
     // On the nominal plant there is nothing to estimate: the default form keeps e_hat
     // below 0.05 rad (the regression above); the literal one winds up past it.
     let worst = log.iter().map(|l| l.1.abs()).fold(0.0, f64::max);
