@@ -522,7 +522,7 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let wall = started.elapsed().as_secs_f64();
     if part.rows < runs.len() {
         return Err(Failure::run(anyhow::anyhow!(
-            "interrupted after {} of {} runs: {} keeps them; run the same command with --resume              to continue",
+            "interrupted after {} of {} runs: {} keeps them; run the same command with --resume to continue",
             part.rows,
             runs.len(),
             part.path().display()
@@ -542,10 +542,12 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         set.commit(true).map_err(Failure::run)?;
         if !quiet {
             println!(
-                "{}: shard {}/{}: {done} runs in {wall:.1} s ({failed} stopped early); wrote {}",
+                "{}: shard {}/{}: {} runs{} in {wall:.1} s ({failed} stopped early); wrote {}",
                 scene.name,
                 shard.index,
                 shard.count,
+                runs.len(),
+                resumed_note(resumed, done),
                 target.display()
             );
         }
@@ -554,14 +556,25 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
             write_all(&dir, &columns, |path| part.finish(path, "")).map_err(Failure::run)?;
         if !quiet {
             println!(
-                "{}: {done} runs of {} s in {wall:.1} s ({failed} stopped early); wrote {}/results.csv, summary.csv and {plots} box plots in plots/",
+                "{}: {} runs of {} s{} in {wall:.1} s ({failed} stopped early); wrote {}/results.csv, summary.csv and {plots} box plots in plots/",
                 scene.name,
+                runs.len(),
                 scene.simulation.duration,
+                resumed_note(resumed, done),
                 dir.display()
             );
         }
     }
     Ok(())
+}
+
+/// ` (N now, M resumed)` after a resumed sweep's run count; nothing otherwise.
+fn resumed_note(resumed: usize, done: usize) -> String {
+    if resumed == 0 {
+        String::new()
+    } else {
+        format!(" ({done} now, {resumed} resumed)")
+    }
 }
 
 /// The rows of a results file whose run stopped early.

@@ -214,6 +214,26 @@ fn a_killed_sweep_resumes_to_the_files_of_an_uninterrupted_one() {
         stderr(&out)
     );
 
+    // Ctrl-C (SIGINT) stops the resumed sweep after some more rows: exit 1, and no row of
+    // a run the interrupt cut short is kept.
+    let mut child = long_sweep(&cut).arg("--resume").spawn().expect("spawn");
+    loop {
+        let lines = std::fs::read_to_string(&partial).map_or(0, |t| t.lines().count());
+        if lines > kept + 3 || start.elapsed().as_secs() > 120 {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let _ = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status();
+    let status = child.wait().expect("wait");
+    if partial.exists() {
+        assert_eq!(status.code(), Some(1), "an interrupted sweep exits 1");
+        let text = std::fs::read_to_string(&partial).expect("partial");
+        assert!(!text.contains("interrupted"), "a cut run was kept:\n{text}");
+    }
+
     let out = run(long_sweep(&cut).arg("--resume"));
     assert!(out.status.success(), "{}", stderr(&out));
     for f in ["results.csv", "summary.csv", "plots/steering_iae.svg"] {

@@ -282,7 +282,8 @@ pub fn sweep(
 
 /// As [`sweep`], handing the rows to `sink` as they complete, in order, a chunk at a time
 /// (a few dozen runs per thread), so a sweep of any size holds only one chunk: the caller
-/// can stream them to disk. Stops between chunks when `stop` is set or `sink` fails.
+/// can stream them to disk. Stops when `stop` is set (the chunk it interrupted is not
+/// handed on) or `sink` fails.
 pub fn sweep_into(
     base: &Scene,
     runs: &[SweepRun],
@@ -313,6 +314,11 @@ pub fn sweep_into(
                 })
                 .collect::<Result<Vec<Row>, SimError>>()
         })?;
+        if stop.load(std::sync::atomic::Ordering::Relaxed) {
+            // Some of the chunk's runs may have been cut short by the stop: none is kept,
+            // so a resumed sweep runs them whole.
+            break;
+        }
         sink(&rows)?;
     }
     Ok(())
