@@ -45,10 +45,43 @@ pub(crate) struct Door {
     held: Option<Point>,
     /// Per component: the slopes from the anchor that pass within the tolerance of every
     /// row between the anchor and `held`.
-    slopes: [(f64, f64); MAX_WIDTH],
+    slopes: [Bounds; MAX_WIDTH],
 }
 
-const OPEN: (f64, f64) = (f64::NEG_INFINITY, f64::INFINITY);
+/// The slopes `lo <= s <= hi` left open, each kept as a fraction `(rise, run)` with
+/// `run > 0` so that comparing them needs no division (`run == 0`: unbounded).
+#[derive(Debug, Clone, Copy)]
+struct Bounds {
+    lo: (f64, f64),
+    hi: (f64, f64),
+}
+
+const OPEN: Bounds = Bounds {
+    lo: (0.0, 0.0),
+    hi: (0.0, 0.0),
+};
+
+impl Bounds {
+    /// These bounds, narrowed to at least `lo` and at most `hi`.
+    fn narrowed(self, lo: (f64, f64), hi: (f64, f64)) -> Self {
+        // a/b > c/d with b, d > 0: a d > c b.
+        let above = |x: (f64, f64), y: (f64, f64)| y.1 == 0.0 || x.0 * y.1 > y.0 * x.1;
+        Self {
+            lo: if above(lo, self.lo) { lo } else { self.lo },
+            hi: if self.hi.1 == 0.0 || hi.0 * self.hi.1 < self.hi.0 * hi.1 {
+                hi
+            } else {
+                self.hi
+            },
+        }
+    }
+
+    /// Whether the slope `s` lies within the bounds.
+    fn contains(&self, s: (f64, f64)) -> bool {
+        (self.lo.1 == 0.0 || self.lo.0 * s.1 <= s.0 * self.lo.1)
+            && (self.hi.1 == 0.0 || s.0 * self.hi.1 <= self.hi.0 * s.1)
+    }
+}
 
 impl Door {
     /// The tolerance as a fraction of each component's range so far (1e-4: a tenth of a
@@ -115,9 +148,8 @@ impl Door {
 
     /// The slopes that remain if the line from the anchor `a` to `n` passes within the
     /// tolerance of the held row `p` and of every row before it; none if it does not.
-    fn pass(&self, a: &Point, p: &Point, n: &Point) -> Option<[(f64, f64); MAX_WIDTH]> {
-        // One division per row and time, not per component and bound.
-        let (to_p, to_n) = (1.0 / (p.t - a.t), 1.0 / (n.t - a.t));
+    fn pass(&self, a: &Point, p: &Point, n: &Point) -> Option<[Bounds; MAX_WIDTH]> {
+        let (dp, dn) = (p.t - a.t, n.t - a.t);
         let mut next = self.slopes;
         for (c, slot) in next[..self.width].iter_mut().enumerate() {
             let (a, p, v) = (a.v[c], p.v[c], n.v[c]);
@@ -132,14 +164,11 @@ impl Door {
                 Tolerance::Relative(f) => f * (self.range[c].1 - self.range[c].0),
                 Tolerance::Absolute(tol) => tol,
             };
-            let (lo, hi) = *slot;
-            let lo = lo.max((p - tol - a) * to_p);
-            let hi = hi.min((p + tol - a) * to_p);
-            let slope = (v - a) * to_n;
-            if !(lo <= slope && slope <= hi) {
+            let b = slot.narrowed((p - tol - a, dp), (p + tol - a, dp));
+            if !b.contains((v - a, dn)) {
                 return None;
             }
-            *slot = (lo, hi);
+            *slot = b;
         }
         Some(next)
     }
