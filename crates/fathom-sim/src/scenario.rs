@@ -236,7 +236,6 @@ fn is_coefficient(name: &str) -> bool {
 
 /// That the uncertainty's options exist for vehicle `V`, each refused at its key.
 fn check_uncertainty<V: BuiltIn>(params: &V::Params, u: &Uncertainty) -> Result<(), SimError> {
-    let mut params = params.clone();
     let names = params.names();
     if !(names.iter().any(|n| is_coefficient(n)) || u.mass || u.inertia || u.bg) {
         return Err(scene_err(

@@ -23,10 +23,9 @@ pub trait Parameters {
             .find_map(|(n, s)| (n == name).then_some(s))
     }
 
-    /// The names of every scalar parameter, in declaration order.
-    fn names(&mut self) -> Vec<&'static str> {
-        self.slots().into_iter().map(|(n, _)| n).collect()
-    }
+    /// The names of every scalar parameter, in declaration order (those of
+    /// [`Parameters::slots`]).
+    fn names(&self) -> Vec<&'static str>;
 }
 
 /// The slot of one field, chosen by the field's type.
@@ -66,6 +65,10 @@ macro_rules! parameters {
                 vec![$(
                     (stringify!($field), $crate::vehicles::params::IntoSlot::slot(&mut self.$field))
                 ),*]
+            }
+
+            fn names(&self) -> Vec<&'static str> {
+                vec![$(stringify!($field)),*]
             }
         }
     };

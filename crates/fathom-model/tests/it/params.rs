@@ -20,6 +20,13 @@ impl KindVisitor for Check {
     type Output = ();
     fn visit<V: BuiltIn>(self) {
         let mut p = V::base_params(None);
+        let slot_names: Vec<&str> = p.slots().iter().map(|(n, _)| *n).collect();
+        assert_eq!(
+            p.names(),
+            slot_names,
+            "{}: names() are the slots' names",
+            V::NAME
+        );
         let mut names: Vec<String> = p.names().iter().map(|n| (*n).to_owned()).collect();
         names.sort();
         let mut keys = scalar_keys(&p);

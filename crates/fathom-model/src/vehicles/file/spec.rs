@@ -233,4 +233,8 @@ impl crate::Parameters for VehicleFile {
             ("g", crate::Slot::Real(&mut self.g)),
         ]
     }
+
+    fn names(&self) -> Vec<&'static str> {
+        vec!["rho", "g"]
+    }
 }
