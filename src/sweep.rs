@@ -186,14 +186,7 @@ fn column_groups(path: &Path, k: usize) -> anyhow::Result<Groups> {
     let num = |s: Option<&str>| s.filter(|s| !s.is_empty()).map_or(Ok(f64::NAN), str::parse);
     while r.read_record(&mut rec)? {
         let (c, u) = (rec.get(1).unwrap_or(""), num(rec.get(2))?);
-        let v = num(rec.get(FIXED.len() + k))?;
-        match out
-            .iter_mut()
-            .find(|(g, _)| g.0 == c && g.1.to_bits() == u.to_bits())
-        {
-            Some((_, vs)) => vs.push(v),
-            None => out.push(((c.to_owned(), u), vec![v])),
-        }
+        sweep::add_to_group(&mut out, c, u, num(rec.get(FIXED.len() + k))?);
     }
     Ok(out)
 }
@@ -485,19 +478,7 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     } else {
         dir.join("results.csv")
     };
-    let mut provenance = Provenance {
-        fathom: env!("CARGO_PKG_VERSION").to_owned(),
-        scene: fingerprint(source.text.as_bytes()),
-        settings: serde_json::json!({
-            "seeds": args.seeds,
-            "first_seed": args.first_seed,
-            "uncertainty": args.uncertainty,
-            "controllers": plan.controllers,
-            "duration": scene.simulation.duration,
-        }),
-        shard: (shard.index, shard.count),
-        rows: 0,
-    };
+    let provenance = provenance_of(args, &plan, &scene, &source.text, shard);
     let mut part = partial::Partial::open(&target, &provenance, &columns, &runs, args.resume)?;
     let resumed = part.rows;
     let stop = stop_on_ctrl_c();
@@ -519,7 +500,6 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     )
     .map_err(Failure::run)?;
     bar.finish_and_clear();
-    let wall = started.elapsed().as_secs_f64();
     if part.rows < runs.len() {
         return Err(Failure::run(anyhow::anyhow!(
             "interrupted after {} of {} runs: {} keeps them; run the same command with --resume to continue",
@@ -528,43 +508,80 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
             part.path().display()
         )));
     }
-    let failed = failures_in(part.path())?;
-    let done = runs.len() - resumed;
-    let quiet = args.quiet;
-    if shard.count > 1 {
-        provenance.rows = runs.len();
-        let line =
-            serde_json::to_string(&provenance).map_err(|e| Failure::run(anyhow::Error::from(e)))?;
-        let mut set = OutputSet::new();
-        let tmp = set.add(&target).map_err(Failure::run)?;
-        part.finish(&tmp, &format!("{PROVENANCE_PREFIX}{line}\n"))
-            .map_err(Failure::run)?;
-        set.commit(true).map_err(Failure::run)?;
-        if !quiet {
-            println!(
-                "{}: shard {}/{}: {} runs{} in {wall:.1} s ({failed} stopped early); wrote {}",
-                scene.name,
-                shard.index,
-                shard.count,
-                runs.len(),
-                resumed_note(resumed, done),
-                target.display()
-            );
-        }
+    let wall = started.elapsed().as_secs_f64();
+    let done = |what: String| {
+        format!(
+            "{what}{} in {wall:.1} s ({} stopped early)",
+            resumed_note(resumed, runs.len() - resumed),
+            part.failed
+        )
+    };
+    let written = if shard.count > 1 {
+        let done = done(format!("{} runs", runs.len()));
+        finish_shard(part, &target, provenance)?;
+        format!(
+            "shard {}/{}: {done}; wrote {}",
+            shard.index,
+            shard.count,
+            target.display()
+        )
     } else {
+        let done = done(format!(
+            "{} runs of {} s",
+            runs.len(),
+            scene.simulation.duration
+        ));
         let (dir, plots) =
             write_all(&dir, &columns, |path| part.finish(path, "")).map_err(Failure::run)?;
-        if !quiet {
-            println!(
-                "{}: {} runs of {} s{} in {wall:.1} s ({failed} stopped early); wrote {}/results.csv, summary.csv and {plots} box plots in plots/",
-                scene.name,
-                runs.len(),
-                scene.simulation.duration,
-                resumed_note(resumed, done),
-                dir.display()
-            );
-        }
+        format!(
+            "{done}; wrote {}/results.csv, summary.csv and {plots} box plots in plots/",
+            dir.display()
+        )
+    };
+    if !args.quiet {
+        println!("{}: {written}", scene.name);
     }
+    Ok(())
+}
+
+/// What a sweep (or shard) is run with, as its partial and shard files record it (the row
+/// count is left at 0 until the shard is complete).
+fn provenance_of(
+    args: &SweepArgs,
+    plan: &SweepPlan,
+    scene: &fathom_scene::Scene,
+    text: &str,
+    shard: Shard,
+) -> Provenance {
+    Provenance {
+        fathom: env!("CARGO_PKG_VERSION").to_owned(),
+        scene: fingerprint(text.as_bytes()),
+        settings: serde_json::json!({
+            "seeds": args.seeds,
+            "first_seed": args.first_seed,
+            "uncertainty": args.uncertainty,
+            "controllers": plan.controllers,
+            "duration": scene.simulation.duration,
+        }),
+        shard: (shard.index, shard.count),
+        rows: 0,
+    }
+}
+
+/// A complete shard's file: its provenance line with the row count, then its rows.
+fn finish_shard(
+    part: partial::Partial,
+    target: &Path,
+    mut provenance: Provenance,
+) -> Result<(), Failure> {
+    provenance.rows = part.rows;
+    let line =
+        serde_json::to_string(&provenance).map_err(|e| Failure::run(anyhow::Error::from(e)))?;
+    let mut set = OutputSet::new();
+    let tmp = set.add(target).map_err(Failure::run)?;
+    part.finish(&tmp, &format!("{PROVENANCE_PREFIX}{line}\n"))
+        .map_err(Failure::run)?;
+    set.commit(true).map_err(Failure::run)?;
     Ok(())
 }
 
@@ -575,20 +592,6 @@ fn resumed_note(resumed: usize, done: usize) -> String {
     } else {
         format!(" ({done} now, {resumed} resumed)")
     }
-}
-
-/// The rows of a results file whose run stopped early.
-fn failures_in(path: &Path) -> Result<usize, Failure> {
-    let mut r = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .from_path(path)
-        .map_err(|e| Failure::run(anyhow::Error::from(e)))?;
-    let mut n = 0;
-    for rec in r.records() {
-        let rec = rec.map_err(|e| Failure::run(anyhow::Error::from(e)))?;
-        n += usize::from(!rec.get(4).unwrap_or("").is_empty());
-    }
-    Ok(n)
 }
 
 /// A flag Ctrl-C sets (the sweep stops after its current chunk).

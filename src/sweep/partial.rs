@@ -22,6 +22,8 @@ pub(super) struct Partial {
     out: BufWriter<File>,
     /// Rows in the file.
     pub rows: usize,
+    /// Of them, the runs that stopped early.
+    pub failed: usize,
 }
 
 fn io(path: &Path, e: impl std::fmt::Display) -> Failure {
@@ -47,7 +49,7 @@ impl Partial {
             )));
         }
         if resume && path.exists() {
-            let (rows, valid) = read_prefix(&path, provenance, columns, runs)?;
+            let (rows, failed, valid) = read_prefix(&path, provenance, columns, runs)?;
             let mut file = std::fs::OpenOptions::new()
                 .write(true)
                 .open(&path)
@@ -59,6 +61,7 @@ impl Partial {
                 out: BufWriter::new(file),
                 path,
                 rows,
+                failed,
             });
         }
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -69,6 +72,7 @@ impl Partial {
             out: BufWriter::new(file),
             path,
             rows: 0,
+            failed: 0,
         };
         let line = serde_json::to_string(provenance).map_err(|e| io(&p.path, e))?;
         let mut first = format!("{PREFIX}{line}\n").into_bytes();
@@ -85,6 +89,7 @@ impl Partial {
         }
         self.out.flush()?;
         self.rows += rows.len();
+        self.failed += rows.iter().filter(|r| !r.failure.is_empty()).count();
         Ok(())
     }
 
@@ -110,14 +115,15 @@ impl Partial {
     }
 }
 
-/// The rows of an interrupted sweep's partial file that belong to this plan, in order, and
-/// the byte length of that valid prefix (a last line cut by the kill is not part of it).
+/// The rows of an interrupted sweep's partial file that belong to this plan, in order, how
+/// many of them stopped early, and the byte length of that valid prefix (a last line cut by
+/// the kill is not part of it).
 fn read_prefix(
     path: &Path,
     provenance: &Provenance,
     columns: &[String],
     runs: &[SweepRun],
-) -> Result<(usize, u64), Failure> {
+) -> Result<(usize, usize, u64), Failure> {
     let mut r = BufReader::new(File::open(path).map_err(|e| io(path, e))?);
     let mut line = String::new();
     r.read_line(&mut line).map_err(|e| io(path, e))?;
@@ -154,29 +160,35 @@ fn read_prefix(
         )));
     }
     valid += line.len() as u64;
-    let mut rows = 0;
+    let (mut rows, mut failed) = (0, 0);
     loop {
         line.clear();
         let n = r.read_line(&mut line).map_err(|e| io(path, e))?;
         let complete = n > 0 && line.ends_with('\n');
-        if !complete || !matches(&line, runs.get(rows)) {
+        let Some(row_failed) = runs
+            .get(rows)
+            .filter(|_| complete)
+            .and_then(|run| row_of(&line, run))
+        else {
             break;
-        }
+        };
         valid += n as u64;
         rows += 1;
+        failed += usize::from(row_failed);
     }
-    Ok((rows, valid))
+    Ok((rows, failed, valid))
 }
 
-/// Whether a results line is the row of `run` (its index, controller, level and seed).
-fn matches(line: &str, run: Option<&SweepRun>) -> bool {
-    let Some(run) = run else { return false };
+/// If a results line is the row of `run` (its index, controller and seed): whether that run
+/// stopped early.
+fn row_of(line: &str, run: &SweepRun) -> Option<bool> {
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(false)
         .from_reader(line.as_bytes());
     let mut rec = csv::StringRecord::new();
-    matches!(rdr.read_record(&mut rec), Ok(true))
+    let ours = matches!(rdr.read_record(&mut rec), Ok(true))
         && rec.get(0) == Some(run.index.to_string().as_str())
         && rec.get(1) == Some(run.controller.as_str())
-        && rec.get(3) == Some(run.seed.to_string().as_str())
+        && rec.get(3) == Some(run.seed.to_string().as_str());
+    ours.then(|| !rec.get(4).unwrap_or("").is_empty())
 }

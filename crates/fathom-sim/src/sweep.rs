@@ -371,17 +371,22 @@ pub type Groups = Vec<((String, f64), Vec<f64>)>;
 pub fn groups(rows: &[Row], k: usize) -> Groups {
     let mut out: Groups = Vec::new();
     for r in rows {
-        let key = (r.run.controller.clone(), r.run.uncertainty);
         let v = r.values.get(k).copied().unwrap_or(f64::NAN);
-        match out
-            .iter_mut()
-            .find(|(g, _)| g.0 == key.0 && g.1.to_bits() == key.1.to_bits())
-        {
-            Some((_, vs)) => vs.push(v),
-            None => out.push((key, vec![v])),
-        }
+        add_to_group(&mut out, &r.run.controller, r.run.uncertainty, v);
     }
     out
+}
+
+/// Add the value `v` of a run of `controller` at `uncertainty` to its group (a new group
+/// at the end for the first such run).
+pub fn add_to_group(groups: &mut Groups, controller: &str, uncertainty: f64, v: f64) {
+    match groups
+        .iter_mut()
+        .find(|(g, _)| g.0 == controller && g.1.to_bits() == uncertainty.to_bits())
+    {
+        Some((_, vs)) => vs.push(v),
+        None => groups.push(((controller.to_owned(), uncertainty), vec![v])),
+    }
 }
 
 /// The summary of every metric column.
