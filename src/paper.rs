@@ -99,12 +99,12 @@ impl Metric {
 
 /// One cell: the scene (file stem under `scenes/paper/`), the controller set, the plane and
 /// the metric.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Cell {
     /// Scene file relative to `scenes/paper/`, without `.toml`.
-    pub scene: &'static str,
+    pub scene: String,
     /// Controller set name.
-    pub controller: &'static str,
+    pub controller: String,
     /// Plane.
     pub plane: Plane,
     /// Metric.
@@ -141,10 +141,10 @@ const STEERING_SETS: [&str; 4] = ["ude-smc", "ude-smc-eq39", "smc", "pid"];
 const DIVING_SETS: [&str; 5] = ["ude-smc", "ude-smc-eq39", "smc", "pid-paper", "pid-tuned"];
 const TAUS: [&str; 5] = ["0.05", "0.1", "0.25", "0.5", "1.0"];
 
-fn cell(scene: &'static str, controller: &'static str, plane: Plane, metric: Metric) -> Cell {
+fn cell(scene: &str, controller: &str, plane: Plane, metric: Metric) -> Cell {
     Cell {
-        scene,
-        controller,
+        scene: scene.to_owned(),
+        controller: controller.to_owned(),
         plane,
         metric,
     }
@@ -160,11 +160,11 @@ fn condition_spec(
 ) -> Spec {
     let mut rows = Vec::new();
     for cond in CONDITIONS {
-        let scene: &'static str = leak(format!("{plane}_{cond}"));
+        let scene = format!("{plane}_{cond}");
         for set in sets {
             let cells = metrics
                 .iter()
-                .map(|&m| cell(scene, set, plane, m))
+                .map(|&m| cell(&scene, set, plane, m))
                 .collect();
             rows.push((vec![cond.to_owned(), (*set).to_owned()], cells));
         }
@@ -175,11 +175,6 @@ fn condition_spec(
         columns,
         rows,
     }
-}
-
-/// A `'static` scene name (the tables are built once per process).
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
 }
 
 fn specs() -> Vec<Spec> {
@@ -290,15 +285,15 @@ fn tau_spec() -> Spec {
     let rows = TAUS
         .iter()
         .map(|tau| {
-            let set: &'static str = leak(format!("tau-{tau}"));
+            let set = format!("tau-{tau}");
             let cells = vec![
-                cell("studies/tau_steering", set, s, RmsWhole),
-                cell("studies/tau_steering", set, s, RmsSettled),
-                cell("studies/tau_steering", set, s, RmsEstimation),
-                cell("studies/tau_diving", set, d, RmsWhole),
-                cell("studies/tau_diving", set, d, RmsSettled),
-                cell("studies/tau_diving", set, d, RmsEstimation),
-                cell("studies/tau_diving", set, d, TotalVariation),
+                cell("studies/tau_steering", &set, s, RmsWhole),
+                cell("studies/tau_steering", &set, s, RmsSettled),
+                cell("studies/tau_steering", &set, s, RmsEstimation),
+                cell("studies/tau_diving", &set, d, RmsWhole),
+                cell("studies/tau_diving", &set, d, RmsSettled),
+                cell("studies/tau_diving", &set, d, RmsEstimation),
+                cell("studies/tau_diving", &set, d, TotalVariation),
             ];
             (vec![(*tau).to_owned()], cells)
         })
@@ -418,12 +413,13 @@ fn offset_spec() -> Spec {
 /// tables. `dir` is `scenes/paper`.
 pub fn compute(dir: &Path) -> Result<Vec<Table>, Box<dyn std::error::Error>> {
     let specs = specs();
-    let mut runs: BTreeMap<&str, Vec<RunMetrics>> = BTreeMap::new();
+    let mut runs: BTreeMap<String, Vec<RunMetrics>> = BTreeMap::new();
     for spec in &specs {
         for (_, cells) in &spec.rows {
             for c in cells {
-                if !runs.contains_key(c.scene) {
-                    runs.insert(c.scene, run_scene(&dir.join(format!("{}.toml", c.scene)))?);
+                if !runs.contains_key(c.scene.as_str()) {
+                    let metrics = run_scene(&dir.join(format!("{}.toml", c.scene)))?;
+                    runs.insert(c.scene.clone(), metrics);
                 }
             }
         }
@@ -456,9 +452,9 @@ pub fn compute(dir: &Path) -> Result<Vec<Table>, Box<dyn std::error::Error>> {
         .collect()
 }
 
-fn value(runs: &BTreeMap<&str, Vec<RunMetrics>>, c: &Cell) -> Result<f64, String> {
+fn value(runs: &BTreeMap<String, Vec<RunMetrics>>, c: &Cell) -> Result<f64, String> {
     let metrics = runs
-        .get(c.scene)
+        .get(c.scene.as_str())
         .and_then(|r| r.iter().find(|m| m.controller == c.controller))
         .and_then(|m| m.plane(c.plane))
         .ok_or_else(|| format!("{}: no {} set on {}", c.scene, c.controller, c.plane))?;
