@@ -132,31 +132,26 @@ impl Door {
             self.held = Some(n);
             return;
         };
-        match self.pass(&a, &p, &n) {
-            Some(slopes) => {
-                self.slopes = slopes;
-                self.held = Some(n);
-            }
-            None => {
-                keep(p.t, &p.v[..w]);
-                self.anchor = Some(p);
-                self.slopes = [OPEN; MAX_WIDTH];
-                self.held = Some(n);
-            }
+        if !self.pass(&a, &p, &n) {
+            keep(p.t, &p.v[..w]);
+            self.anchor = Some(p);
+            self.slopes = [OPEN; MAX_WIDTH];
         }
+        self.held = Some(n);
     }
 
-    /// The slopes that remain if the line from the anchor `a` to `n` passes within the
-    /// tolerance of the held row `p` and of every row before it; none if it does not.
-    fn pass(&self, a: &Point, p: &Point, n: &Point) -> Option<[Bounds; MAX_WIDTH]> {
+    /// Whether the line from the anchor `a` to `n` passes within the tolerance of the held
+    /// row `p` and of every row before it; the slopes left open are narrowed in place (when
+    /// it does not pass, the caller opens them again, so a partial narrowing is harmless;
+    /// returning a narrowed copy instead cost a store-forwarding stall per row).
+    fn pass(&mut self, a: &Point, p: &Point, n: &Point) -> bool {
         let (dp, dn) = (p.t - a.t, n.t - a.t);
-        let mut next = self.slopes;
-        for (c, slot) in next[..self.width].iter_mut().enumerate() {
+        for c in 0..self.width {
             let (a, p, v) = (a.v[c], p.v[c], n.v[c]);
             if a.is_nan() || p.is_nan() || v.is_nan() {
                 // A component without a value (no estimate) passes only if it never has one.
                 if !(a.is_nan() && p.is_nan() && v.is_nan()) {
-                    return None;
+                    return false;
                 }
                 continue;
             }
@@ -164,13 +159,13 @@ impl Door {
                 Tolerance::Relative(f) => f * (self.range[c].1 - self.range[c].0),
                 Tolerance::Absolute(tol) => tol,
             };
-            let b = slot.narrowed((p - tol - a, dp), (p + tol - a, dp));
+            let b = self.slopes[c].narrowed((p - tol - a, dp), (p + tol - a, dp));
             if !b.contains((v - a, dn)) {
-                return None;
+                return false;
             }
-            *slot = b;
+            self.slopes[c] = b;
         }
-        Some(next)
+        true
     }
 
     /// Keep the held row (the end of the series or of a batch that must be complete).

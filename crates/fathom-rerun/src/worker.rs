@@ -20,8 +20,12 @@ use rerun::RecordingStream;
 use crate::backend;
 use crate::decimate::Door;
 
-/// Rows per hand-over and per `send_columns` chunk.
+/// Rows per `send_columns` chunk, at most.
 pub(crate) const BATCH: usize = 4096;
+
+/// Rows the simulation thread buffers before it hands them over: small, so that at the
+/// end of a run the worker has little left to do while the simulation waits for it.
+const HAND_OVER: usize = 256;
 
 /// How far the drawn trajectory may pass from a pose it dropped, per axis (m).
 const TRAJECTORY_TOLERANCE: f64 = 0.01;
@@ -59,7 +63,7 @@ pub(crate) enum Message {
 }
 
 /// The simulation thread's side of a stream: rows of `width` values, handed to the worker
-/// [`BATCH`] at a time.
+/// [`HAND_OVER`] at a time.
 pub(crate) struct Rows {
     stream: usize,
     width: usize,
@@ -78,7 +82,7 @@ impl Rows {
         debug_assert_eq!(v.len(), self.width);
         self.t.push(t);
         self.v.extend_from_slice(v);
-        if self.t.len() >= BATCH {
+        if self.t.len() >= HAND_OVER {
             self.hand_over(worker)?;
         }
         Ok(())
@@ -91,8 +95,8 @@ impl Rows {
         }
         worker.send(Message::Rows {
             stream: self.stream,
-            t: std::mem::replace(&mut self.t, Vec::with_capacity(BATCH)),
-            v: std::mem::replace(&mut self.v, Vec::with_capacity(BATCH * self.width)),
+            t: std::mem::replace(&mut self.t, Vec::with_capacity(HAND_OVER)),
+            v: std::mem::replace(&mut self.v, Vec::with_capacity(HAND_OVER * self.width)),
         })
     }
 }
@@ -146,8 +150,8 @@ impl Worker {
         Ok(Rows {
             stream: self.streams - 1,
             width,
-            t: Vec::with_capacity(BATCH),
-            v: Vec::with_capacity(BATCH * width),
+            t: Vec::with_capacity(HAND_OVER),
+            v: Vec::with_capacity(HAND_OVER * width),
         })
     }
 
@@ -250,7 +254,9 @@ impl Series {
         }
     }
 
-    /// Send the rows kept once there are [`BATCH`] of them.
+    /// Send the rows kept once there are [`BATCH`] of them: each chunk has a fixed cost in
+    /// Rerun's file writer (sending every series each 4096 rows offered doubled the
+    /// writer's share of a recorded run's profile), so fewer and fuller is cheaper.
     fn send_full(&mut self, rec: &RecordingStream) -> Result<(), RecordError> {
         if self.t.len() >= BATCH {
             self.send(rec)?;
