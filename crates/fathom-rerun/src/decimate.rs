@@ -21,14 +21,28 @@ struct Point {
 }
 
 impl Point {
-    fn new(t: f64, v: &[f64]) -> Self {
-        let mut p = Self {
-            t,
-            v: [0.0; MAX_WIDTH],
-        };
-        p.v[..v.len()].copy_from_slice(v);
-        p
+    const NONE: Self = Self {
+        t: 0.0,
+        v: [0.0; MAX_WIDTH],
+    };
+
+    /// Overwrite in place (building a point and moving it cost a store-forwarding stall
+    /// per row).
+    fn set(&mut self, t: f64, v: &[f64]) {
+        self.t = t;
+        self.v[..v.len()].copy_from_slice(v);
     }
+}
+
+/// Which of the door's rows exist.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Rows {
+    /// None yet.
+    Empty,
+    /// The anchor only.
+    Anchor,
+    /// The anchor and a held row.
+    Holding,
 }
 
 /// The door of one series of `width` (at most [`MAX_WIDTH`]) components.
@@ -39,10 +53,11 @@ pub(crate) struct Door {
     tolerance: Tolerance,
     /// Per component: the smallest and largest finite value seen.
     range: [(f64, f64); MAX_WIDTH],
+    rows: Rows,
     /// The last kept row.
-    anchor: Option<Point>,
+    anchor: Point,
     /// The latest row, not yet kept.
-    held: Option<Point>,
+    held: Point,
     /// Per component: the slopes from the anchor that pass within the tolerance of every
     /// row between the anchor and `held`.
     slopes: [Bounds; MAX_WIDTH],
@@ -107,8 +122,9 @@ impl Door {
             width,
             tolerance,
             range: [(f64::INFINITY, f64::NEG_INFINITY); MAX_WIDTH],
-            anchor: None,
-            held: None,
+            rows: Rows::Empty,
+            anchor: Point::NONE,
+            held: Point::NONE,
             slopes: [OPEN; MAX_WIDTH],
         }
     }
@@ -116,38 +132,48 @@ impl Door {
     /// Offer the row `v` (`width` values) at `t` (times increasing); `keep` is called with
     /// each row to keep.
     pub fn offer(&mut self, t: f64, v: &[f64], keep: &mut impl FnMut(f64, &[f64])) {
-        let w = self.width;
-        for (r, &x) in self.range[..w].iter_mut().zip(v) {
+        let v = &v[..self.width];
+        for (r, &x) in self.range.iter_mut().zip(v) {
             if x.is_finite() {
                 *r = (r.0.min(x), r.1.max(x));
             }
         }
-        let n = Point::new(t, &v[..w]);
-        let Some(a) = self.anchor else {
-            keep(t, &v[..w]);
-            self.anchor = Some(n);
-            return;
-        };
-        let Some(p) = self.held else {
-            self.held = Some(n);
-            return;
-        };
-        if !self.pass(&a, &p, &n) {
-            keep(p.t, &p.v[..w]);
-            self.anchor = Some(p);
-            self.slopes = [OPEN; MAX_WIDTH];
+        match self.rows {
+            Rows::Empty => {
+                keep(t, v);
+                self.anchor.set(t, v);
+                self.rows = Rows::Anchor;
+            }
+            Rows::Anchor => {
+                self.held.set(t, v);
+                self.rows = Rows::Holding;
+            }
+            Rows::Holding => {
+                if !self.pass(t, v) {
+                    self.keep_held(keep);
+                }
+                self.held.set(t, v);
+                self.rows = Rows::Holding;
+            }
         }
-        self.held = Some(n);
     }
 
-    /// Whether the line from the anchor `a` to `n` passes within the tolerance of the held
-    /// row `p` and of every row before it; the slopes left open are narrowed in place (when
-    /// it does not pass, the caller opens them again, so a partial narrowing is harmless;
-    /// returning a narrowed copy instead cost a store-forwarding stall per row).
-    fn pass(&mut self, a: &Point, p: &Point, n: &Point) -> bool {
-        let (dp, dn) = (p.t - a.t, n.t - a.t);
-        for c in 0..self.width {
-            let (a, p, v) = (a.v[c], p.v[c], n.v[c]);
+    /// Whether the line from the anchor to the row `v` at `t` passes within the tolerance
+    /// of the held row and of every row before it; the slopes left open are narrowed in
+    /// place (when it does not pass, [`Door::keep_held`] opens them again, so a partial
+    /// narrowing is harmless; returning a narrowed copy cost a store-forwarding stall).
+    fn pass(&mut self, t: f64, v: &[f64]) -> bool {
+        let Self {
+            anchor: a,
+            held: p,
+            slopes,
+            range,
+            tolerance,
+            ..
+        } = self;
+        let (dp, dn) = (p.t - a.t, t - a.t);
+        for (c, &v) in v.iter().enumerate() {
+            let (a, p) = (a.v[c], p.v[c]);
             if a.is_nan() || p.is_nan() || v.is_nan() {
                 // A component without a value (no estimate) passes only if it never has one.
                 if !(a.is_nan() && p.is_nan() && v.is_nan()) {
@@ -155,25 +181,31 @@ impl Door {
                 }
                 continue;
             }
-            let tol = match self.tolerance {
-                Tolerance::Relative(f) => f * (self.range[c].1 - self.range[c].0),
+            let tol = match *tolerance {
+                Tolerance::Relative(f) => f * (range[c].1 - range[c].0),
                 Tolerance::Absolute(tol) => tol,
             };
-            let b = self.slopes[c].narrowed((p - tol - a, dp), (p + tol - a, dp));
+            let b = slopes[c].narrowed((p - tol - a, dp), (p + tol - a, dp));
             if !b.contains((v - a, dn)) {
                 return false;
             }
-            self.slopes[c] = b;
+            slopes[c] = b;
         }
         true
     }
 
+    /// Keep the held row: it becomes the anchor, with every slope open again.
+    fn keep_held(&mut self, keep: &mut impl FnMut(f64, &[f64])) {
+        keep(self.held.t, &self.held.v[..self.width]);
+        self.anchor = self.held;
+        self.slopes = [OPEN; MAX_WIDTH];
+        self.rows = Rows::Anchor;
+    }
+
     /// Keep the held row (the end of the series or of a batch that must be complete).
     pub fn finish(&mut self, keep: &mut impl FnMut(f64, &[f64])) {
-        if let Some(p) = self.held.take() {
-            keep(p.t, &p.v[..self.width]);
-            self.anchor = Some(p);
-            self.slopes = [OPEN; MAX_WIDTH];
+        if self.rows == Rows::Holding {
+            self.keep_held(keep);
         }
     }
 }

@@ -25,7 +25,7 @@ pub(crate) const BATCH: usize = 4096;
 
 /// Rows the simulation thread buffers before it hands them over: small, so that at the
 /// end of a run the worker has little left to do while the simulation waits for it.
-const HAND_OVER: usize = 256;
+const HAND_OVER: usize = 1024;
 
 /// How far the drawn trajectory may pass from a pose it dropped, per axis (m).
 const TRAJECTORY_TOLERANCE: f64 = 0.01;
