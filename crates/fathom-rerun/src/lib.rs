@@ -350,6 +350,19 @@ impl Recorder for RerunRecorder {
     }
 }
 
+/// A recorder dropped without [`Recorder::finish`] (a caller's early return) still keeps
+/// what it was given: its thread finishes every stream before the stream is closed.
+impl Drop for RerunRecorder {
+    fn drop(&mut self) {
+        if self.worker.is_some() {
+            let _ = self.hand_over();
+            if let Some(worker) = self.worker.take() {
+                let _ = worker.finish();
+            }
+        }
+    }
+}
+
 /// One time series for [`write_series`]: entity path, times (s) and values.
 pub type Series = (String, Vec<f64>, Vec<f64>);
 
@@ -458,6 +471,7 @@ mod tests {
         b.release();
         assert_eq!(b.t.len(), 2);
     }
+
     /// Rows per entity path in a recording's bytes (decoded with rerun's own decoder).
     fn rows_by_entity(rrd: &[u8]) -> std::collections::BTreeMap<String, usize> {
         let mut rows = std::collections::BTreeMap::new();
@@ -470,9 +484,8 @@ mod tests {
         rows
     }
 
-    #[test]
-    fn a_live_viewer_gets_every_sample_before_the_run_ends() {
-        use fathom_sim::Recorder;
+    /// The samples of `scenes/demo.toml`'s first 3 s.
+    fn demo_samples() -> fathom_sim::MemoryRecorder {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/demo.toml");
         let text = std::fs::read_to_string(path).expect("demo scene");
         let mut scene = fathom_scene::SceneSource::new(path, text)
@@ -483,7 +496,45 @@ mod tests {
         let mut mem = fathom_sim::MemoryRecorder::default();
         let stop = std::sync::atomic::AtomicBool::new(false);
         fathom_sim::run(&sc, &mut [&mut mem], &stop, &mut |_, _| {}).expect("run");
-        let info = mem.info.expect("info");
+        mem
+    }
+
+    #[test]
+    fn a_recorder_dropped_without_finish_keeps_what_it_was_given() {
+        use fathom_sim::Recorder;
+        let mem = demo_samples();
+        let info = mem.info.clone().expect("info");
+        let mut rows = Vec::new();
+        for finish in [true, false] {
+            let (mut rec, storage) = super::RerunRecorder::memory().expect("sink");
+            rec.begin(&info).expect("begin");
+            for (r, s) in &mem.samples {
+                rec.record(r, s).expect("record");
+            }
+            if finish {
+                rec.finish().expect("finish");
+            }
+            drop(rec);
+            let mut got = rows_by_entity(&storage.drain_as_bytes().expect("bytes"));
+            // The blueprint's entities are named afresh by each recording.
+            got.retain(|k, _| k.starts_with("/plots") || k.starts_with("/world"));
+            rows.push(got);
+        }
+        let n = mem.samples.len();
+        let pose = format!("/world/{}/vehicle", info.runs[0]);
+        assert_eq!(
+            rows[0].get(&pose),
+            Some(&(n + 1)),
+            "the hull and every pose"
+        );
+        assert_eq!(rows[0], rows[1]);
+    }
+
+    #[test]
+    fn a_live_viewer_gets_every_sample_before_the_run_ends() {
+        use fathom_sim::Recorder;
+        let mem = demo_samples();
+        let info = mem.info.clone().expect("info");
         let run = info.runs[0].clone();
         let n = mem.samples.iter().filter(|(r, _)| *r == run).count();
         let z = format!("/plots/diving/z/{run}");
