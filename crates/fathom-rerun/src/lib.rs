@@ -80,14 +80,14 @@ struct RunRows {
     touching: bool,
 }
 
-/// How often a live viewer is sent what the recorder holds, so that it is never more than
-/// this much wall-clock time behind the simulation.
+/// When a live viewer is next sent what the recorder holds.
 struct LiveFlush {
     every: Duration,
     last: Instant,
 }
 
-/// What a live viewer may lag behind the simulation, at most (wall clock).
+/// How often (wall clock) a live viewer is sent what the recorder holds: at the first sample
+/// this long after the last send, so the viewer follows the run within about this much.
 const LIVE_LAG: Duration = Duration::from_millis(100);
 
 fn backend(e: impl std::error::Error + Send + Sync + 'static) -> RecordError {
