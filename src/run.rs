@@ -274,8 +274,9 @@ fn progress_bar(args: &RunArgs, scene: &Scene) -> indicatif::ProgressBar {
     b
 }
 
-/// Ctrl-C sets the flag; the runner polls it and stops cleanly.
-fn stop_on_ctrl_c() -> Arc<AtomicBool> {
+/// Ctrl-C sets the flag; the runner (and a sweep, between chunks) polls it and stops
+/// cleanly.
+pub(crate) fn stop_on_ctrl_c() -> Arc<AtomicBool> {
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
     // A second Ctrl-C while finishing would be ignored; that is acceptable.

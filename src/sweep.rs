@@ -2,8 +2,6 @@
 //! uncertainty levels and seeds, their results table, summary and box plots.
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use anyhow::Context;
@@ -481,7 +479,8 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let provenance = provenance_of(args, &plan, &scene, &source.text, shard);
     let mut part = partial::Partial::open(&target, &provenance, &columns, &runs, args.resume)?;
     let resumed = part.rows;
-    let stop = stop_on_ctrl_c();
+    // Ctrl-C stops the sweep after its current chunk.
+    let stop = crate::run::stop_on_ctrl_c();
     let bar = progress_bar(args.quiet, runs.len(), resumed);
     let started = Instant::now();
     let mut sink = |rows: &[Row]| {
@@ -592,14 +591,6 @@ fn resumed_note(resumed: usize, done: usize) -> String {
     } else {
         format!(" ({done} now, {resumed} resumed)")
     }
-}
-
-/// A flag Ctrl-C sets (the sweep stops after its current chunk).
-fn stop_on_ctrl_c() -> Arc<AtomicBool> {
-    let stop = Arc::new(AtomicBool::new(false));
-    let flag = stop.clone();
-    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
-    stop
 }
 
 /// The sweep's progress bar (hidden when quiet or not on a terminal), `done` runs already.

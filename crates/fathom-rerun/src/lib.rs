@@ -355,10 +355,7 @@ impl Recorder for RerunRecorder {
 impl Drop for RerunRecorder {
     fn drop(&mut self) {
         if self.worker.is_some() {
-            let _ = self.hand_over();
-            if let Some(worker) = self.worker.take() {
-                let _ = worker.finish();
-            }
+            let _ = self.finish();
         }
     }
 }

@@ -2,8 +2,8 @@
 //! entities and the blueprint, the swinging doors that drop what a plot would not show,
 //! the attitude quaternions, the sensor rays and the Arrow columns. The simulation thread
 //! only copies each sample's numbers into a row buffer ([`Rows`]) and hands full buffers
-//! over, so on two cores a recording costs the simulation little more than that copy
-//! (`docs/PERFORMANCE.md`).
+//! over, so its own work grows by little more than that copy; the rest shares the second
+//! core (`docs/PERFORMANCE.md`, "Recording overhead").
 //!
 //! A run's numbers travel as *streams* ([`Stream`]): one per plane of each run (nine
 //! values per row, [`PLANE_ROW`]), one for the vehicle's pose, one for the range sensors.
@@ -19,6 +19,7 @@ use rerun::RecordingStream;
 
 use crate::backend;
 use crate::decimate::Door;
+use crate::layout::PLANE_SERIES;
 
 /// Rows per `send_columns` chunk, at most.
 pub(crate) const BATCH: usize = 4096;
@@ -320,7 +321,7 @@ fn rows(
 /// it is the same for all), u, sigma, `[e, e_hat]`.
 pub(crate) struct PlaneStream {
     /// The series, `None` where this run does not log one (the raw reference).
-    series: [Option<Series>; 7],
+    series: [Option<Series>; PLANE_SERIES],
     /// The series the paper does not plot (v, theta), kept every [`AUX_EVERY`] rows.
     aux: usize,
     rows: u64,
@@ -329,8 +330,8 @@ pub(crate) struct PlaneStream {
 impl PlaneStream {
     /// The stream of the series at `paths` (path and values per row); `aux` is the state
     /// kept at a quarter of the rate, `reference` whether this run logs the raw reference.
-    pub(crate) fn new(paths: [(String, usize); 7], aux: usize, reference: bool) -> Self {
-        let mut series: [Option<Series>; 7] = Default::default();
+    pub(crate) fn new(paths: [(String, usize); PLANE_SERIES], aux: usize, reference: bool) -> Self {
+        let mut series: [Option<Series>; PLANE_SERIES] = Default::default();
         for (k, (path, width)) in paths.into_iter().enumerate() {
             if k != REFERENCE || reference {
                 series[k] = Some(Series::new(path, width, true));
@@ -352,7 +353,7 @@ impl Stream for PlaneStream {
     fn row(&mut self, rec: &RecordingStream, t: f64, r: &[f64]) -> Result<(), RecordError> {
         let keep_aux = self.rows.is_multiple_of(AUX_EVERY);
         self.rows += 1;
-        let values: [[f64; 2]; 7] = [
+        let values: [[f64; 2]; PLANE_SERIES] = [
             [r[0], 0.0],
             [r[1], 0.0],
             [r[2], r[3]],
@@ -452,18 +453,15 @@ impl Stream for PoseStream {
         let &[x, y, z, phi, theta, psi] = eta else {
             unreachable!("a pose row has six values")
         };
-        // Unit quaternion of R_zyx(phi, theta, psi), [Fossen2021] Eq. 2.70 via half angles.
-        let (sr, cr) = (phi / 2.0).sin_cos();
-        let (sp, cp) = (theta / 2.0).sin_cos();
-        let (sy, cy) = (psi / 2.0).sin_cos();
-        let qw = cr * cp * cy + sr * sp * sy;
-        let qx = sr * cp * cy - cr * sp * sy;
-        let qy = cr * sp * cy + sr * cp * sy;
-        let qz = cr * cp * sy - sr * sp * cy;
+        // Scalar first: [eta eps1 eps2 eps3].
+        let q = fathom_model::kinematics::quaternion::from_euler(phi, theta, psi);
         self.t.push(t);
         self.translation.push([x as f32, y as f32, z as f32]);
         self.quaternion.push(rerun::Quaternion::from_xyzw([
-            qx as f32, qy as f32, qz as f32, qw as f32,
+            q[1] as f32,
+            q[2] as f32,
+            q[3] as f32,
+            q[0] as f32,
         ]));
         let path = &mut self.trajectory;
         self.door.offer(t, &[x, y, z], &mut |_, p| {
