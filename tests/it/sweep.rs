@@ -24,6 +24,16 @@ fn sweep(dir: &std::path::Path, extra: &[&str]) {
     assert!(out.status.success(), "{}", stderr(&out));
 }
 
+/// `results.csv`, `summary.csv` and the box plot `plot` are byte for byte the same in the
+/// whole sweep's directory and in `other`'s (`what` names it in the message).
+fn same_files(whole: &std::path::Path, other: &std::path::Path, plot: &str, what: &str) {
+    for f in ["results.csv", "summary.csv", plot] {
+        let a = std::fs::read(whole.join(f)).expect("whole");
+        let b = std::fs::read(other.join(f)).expect(what);
+        assert!(a == b, "{f} differs between the whole sweep and {what}");
+    }
+}
+
 #[test]
 fn shards_merge_into_the_files_of_the_whole_sweep() {
     let dir = scratch("sweep");
@@ -39,14 +49,7 @@ fn shards_merge_into_the_files_of_the_whole_sweep() {
         .arg(&merged)
         .args((0..3).map(|i| parts.join(format!("results.shard-{i}-of-3.csv")))));
     assert!(out.status.success(), "{}", stderr(&out));
-    for f in ["results.csv", "summary.csv", "plots/diving_iae.svg"] {
-        let a = std::fs::read(whole.join(f)).expect("whole");
-        let b = std::fs::read(merged.join(f)).expect("merged");
-        assert!(
-            a == b,
-            "{f} differs between the whole sweep and the merged shards"
-        );
-    }
+    same_files(&whole, &merged, "plots/diving_iae.svg", "the merged shards");
     let results = std::fs::read_to_string(whole.join("results.csv")).expect("results");
     assert_eq!(
         results.lines().count(),
@@ -236,13 +239,6 @@ fn a_killed_sweep_resumes_to_the_files_of_an_uninterrupted_one() {
 
     let out = run(long_sweep(&cut).arg("--resume"));
     assert!(out.status.success(), "{}", stderr(&out));
-    for f in ["results.csv", "summary.csv", "plots/steering_iae.svg"] {
-        let a = std::fs::read(whole.join(f)).expect("whole");
-        let b = std::fs::read(cut.join(f)).expect("resumed");
-        assert!(
-            a == b,
-            "{f} differs between the whole sweep and the resumed one"
-        );
-    }
+    same_files(&whole, &cut, "plots/steering_iae.svg", "the resumed one");
     assert!(!partial.exists());
 }
