@@ -300,8 +300,10 @@ impl Recorder for RerunRecorder {
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
         self.contact_scale = info.contact_scale;
         let statics = info.clone();
-        self.worker()?
-            .job(move |rec| layout::log_statics(rec, &statics))?;
+        self.worker()?.job(move |rec| {
+            layout::log_statics(rec, &statics)?;
+            rec.flush_async().map_err(backend)
+        })?;
         for i in 0..info.runs.len() {
             let rows = self.declare_run(info, i)?;
             self.runs.push(rows);
