@@ -355,6 +355,60 @@ impl Remus100 {
         c_rb + self.c_a_without_munk(nu_r)
     }
 
+    /// The diagonal of the damping matrix: linear, with the surge term faded by
+    /// `exp(-3 U_g)` (MSS remus100.m).
+    fn damping_diagonal(&self, nu: &Nu) -> Result<Vector6<f64>, ModelError> {
+        let mut d = self.d_linear.diagonal();
+        let u_g_arg = if self.corrections.speed_over_ground_squared {
+            nu.u().powi(2) + nu.v().powi(2)
+        } else {
+            // MSS: U_g = sqrt(nu(1)^1 + nu(2)^2)
+            nu.u() + nu.v().powi(2)
+        };
+        if u_g_arg < 0.0 {
+            return Err(ModelError::OutsideValidity {
+                vehicle: <Self as Vehicle>::NAME,
+                quantity: "u",
+                value: nu.u(),
+                valid: "u >= -v^2 (MSS U_g = sqrt(u + v^2)); enable speed_over_ground_squared",
+            });
+        }
+        let u_g = u_g_arg.sqrt();
+        d[0] *= (-3.0 * u_g).exp();
+        Ok(d)
+    }
+
+    /// The propeller's thrust and roll moment and the fins' forces: drag, rudder sway
+    /// force, stern-plane heave force, and their moments about CO (MSS remus100.m).
+    fn tau_actuators(
+        &self,
+        nu_r: &Vector6<f64>,
+        delta_r: f64,
+        delta_s: f64,
+        x_prop: f64,
+        k_prop: f64,
+    ) -> Vector6<f64> {
+        let p = &self.params;
+        let (a, _) = p.semi_axes();
+        let (x_r, x_s) = (-a, -a);
+        let a_r = 2.0 * p.fin_area;
+        let a_s = 2.0 * p.fin_area;
+        let u_rh2 = nu_r[0].powi(2) + nu_r[1].powi(2);
+        let u_rv2 = nu_r[0].powi(2) + nu_r[2].powi(2);
+        let x_fin_r = -0.5 * p.rho * u_rh2 * a_r * p.cl_delta_r * delta_r * delta_r;
+        let x_fin_s = -0.5 * p.rho * u_rv2 * a_s * p.cl_delta_s * delta_s * delta_s;
+        let tau_rudder = -0.5 * p.rho * u_rh2 * a_r * p.cl_delta_r * delta_r;
+        let tau_stern = -0.5 * p.rho * u_rv2 * a_s * p.cl_delta_s * delta_s;
+        Vector6::new(
+            (1.0 - p.thrust_deduction) * x_prop + x_fin_r + x_fin_s,
+            tau_rudder,
+            tau_stern,
+            k_prop * p.prop_roll_scale,
+            -x_s * tau_stern,
+            x_r * tau_rudder,
+        )
+    }
+
     /// `C(nu, nu_r) nu_r` of [`Remus100::coriolis`], with `C_RB` applied through
     /// [`c_rb_times_from_cg`] instead of formed (the model's hot path; equal up to
     /// round-off).
@@ -477,23 +531,7 @@ impl Vehicle for Remus100 {
         // Coriolis and damping: C(nu, nu_r) nu_r and the diagonal D nu_r, without forming
         // 6x6 products (the terms of MSS remus100.m, to round-off).
         let c_nu_r = self.coriolis_times(&nu_v, &nu_r);
-        let mut d = self.d_linear.diagonal();
-        let u_g_arg = if self.corrections.speed_over_ground_squared {
-            nu.u().powi(2) + nu.v().powi(2)
-        } else {
-            // MSS: U_g = sqrt(nu(1)^1 + nu(2)^2)
-            nu.u() + nu.v().powi(2)
-        };
-        if u_g_arg < 0.0 {
-            return Err(ModelError::OutsideValidity {
-                vehicle: Self::NAME,
-                quantity: "u",
-                value: nu.u(),
-                valid: "u >= -v^2 (MSS U_g = sqrt(u + v^2)); enable speed_over_ground_squared",
-            });
-        }
-        let u_g = u_g_arg.sqrt();
-        d[0] *= (-3.0 * u_g).exp();
+        let d = self.damping_diagonal(&nu)?;
 
         let tau_liftdrag = force_lift_drag(
             p.diameter,
@@ -516,25 +554,7 @@ impl Vehicle for Remus100 {
             &p.r_bb(),
         );
 
-        // Fins: drag, rudder sway force, stern-plane heave force (MSS remus100.m).
-        let (a, _) = p.semi_axes();
-        let (x_r, x_s) = (-a, -a);
-        let a_r = 2.0 * p.fin_area;
-        let a_s = 2.0 * p.fin_area;
-        let u_rh2 = nu_r[0].powi(2) + nu_r[1].powi(2);
-        let u_rv2 = nu_r[0].powi(2) + nu_r[2].powi(2);
-        let x_fin_r = -0.5 * p.rho * u_rh2 * a_r * p.cl_delta_r * delta_r * delta_r;
-        let x_fin_s = -0.5 * p.rho * u_rv2 * a_s * p.cl_delta_s * delta_s * delta_s;
-        let tau_rudder = -0.5 * p.rho * u_rh2 * a_r * p.cl_delta_r * delta_r;
-        let tau_stern = -0.5 * p.rho * u_rv2 * a_s * p.cl_delta_s * delta_s;
-        let tau = Vector6::new(
-            (1.0 - p.thrust_deduction) * x_prop + x_fin_r + x_fin_s,
-            tau_rudder,
-            tau_stern,
-            k_prop * p.prop_roll_scale,
-            -x_s * tau_stern,
-            x_r * tau_rudder,
-        );
+        let tau = self.tau_actuators(&nu_r, delta_r, delta_s, x_prop, k_prop);
 
         // M nu_r_dot + C nu_r + D nu_r + g = tau + tau_liftdrag + tau_crossflow
         let rhs = tau + tau_liftdrag + tau_crossflow - c_nu_r - d.component_mul(&nu_r) - g;
