@@ -196,6 +196,73 @@ fn lin<S: StateVector>(x: &S, h: f64, terms: &[(f64, &S)]) -> S {
     out
 }
 
+/// One Dormand-Prince trial step of `hs` from `(t, x)`, `k1 = f(t, x)`: the fifth-order
+/// solution, its derivative `k7` (the next step's `k1`: first same as last) and the
+/// embedded error estimate; six evaluations.
+fn dopri_trial<S, E, F>(f: &mut F, t: f64, x: &S, k1: &S, hs: f64) -> Result<(S, S, S), E>
+where
+    S: StateVector,
+    F: FnMut(f64, &S) -> Result<S, E>,
+{
+    let (x, k1) = (*x, k1);
+    let k2 = f(t + C2 * hs, &lin(&x, hs, &[(A21, k1)]))?;
+    let k3 = f(t + C3 * hs, &lin(&x, hs, &[(A31, k1), (A32, &k2)]))?;
+    let k4 = f(
+        t + C4 * hs,
+        &lin(&x, hs, &[(A41, k1), (A42, &k2), (A43, &k3)]),
+    )?;
+    let k5 = f(
+        t + C5 * hs,
+        &lin(&x, hs, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+    )?;
+    let k6 = f(
+        t + hs,
+        &lin(
+            &x,
+            hs,
+            &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        ),
+    )?;
+    let x_new = lin(
+        &x,
+        hs,
+        &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+    );
+    let k7 = f(t + hs, &x_new)?;
+    let err = lin(
+        &S::zeros(),
+        hs,
+        &[
+            (E1, k1),
+            (E3, &k3),
+            (E4, &k4),
+            (E5, &k5),
+            (E6, &k6),
+            (E7, &k7),
+        ],
+    );
+    Ok((x_new, k7, err))
+}
+
+impl Dopri5 {
+    /// The RMS of the error estimate over the mixed tolerance
+    /// `atol + rtol max(|x|, |x_new|)`, component by component (Hairer, Norsett and Wanner,
+    /// Solving ODEs I, Sec. II.4): a step is accepted at or below 1.
+    fn error_norm<S: StateVector>(&self, err: &S, x: &S, x_new: &S) -> f64 {
+        let mut sum = 0.0;
+        for ((e, a), b) in err
+            .as_slice()
+            .iter()
+            .zip(x.as_slice())
+            .zip(x_new.as_slice())
+        {
+            let sc = self.atol + self.rtol * a.abs().max(b.abs());
+            sum += (e / sc).powi(2);
+        }
+        (sum / S::DIM as f64).sqrt()
+    }
+}
+
 impl Integrator for Dopri5 {
     fn advance<S, E, F>(&mut self, mut f: F, t0: f64, x0: &S, dt: f64) -> Result<(S, StepStats), E>
     where
@@ -218,54 +285,9 @@ impl Integrator for Dopri5 {
             let remaining = t_end - t;
             let final_step = h >= remaining * (1.0 - 1e-12);
             let hs = if final_step { remaining } else { h };
-            let k2 = f(t + C2 * hs, &lin(&x, hs, &[(A21, &k1)]))?;
-            let k3 = f(t + C3 * hs, &lin(&x, hs, &[(A31, &k1), (A32, &k2)]))?;
-            let k4 = f(
-                t + C4 * hs,
-                &lin(&x, hs, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
-            )?;
-            let k5 = f(
-                t + C5 * hs,
-                &lin(&x, hs, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
-            )?;
-            let k6 = f(
-                t + hs,
-                &lin(
-                    &x,
-                    hs,
-                    &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
-                ),
-            )?;
-            let x_new = lin(
-                &x,
-                hs,
-                &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
-            );
-            let k7 = f(t + hs, &x_new)?;
+            let (x_new, k7, err_vec) = dopri_trial(&mut f, t, &x, &k1, hs)?;
             stats.evaluations += 6;
-            let err_vec = lin(
-                &S::zeros(),
-                hs,
-                &[
-                    (E1, &k1),
-                    (E3, &k3),
-                    (E4, &k4),
-                    (E5, &k5),
-                    (E6, &k6),
-                    (E7, &k7),
-                ],
-            );
-            let mut sum = 0.0;
-            for ((e, a), b) in err_vec
-                .as_slice()
-                .iter()
-                .zip(x.as_slice())
-                .zip(x_new.as_slice())
-            {
-                let sc = self.atol + self.rtol * a.abs().max(b.abs());
-                sum += (e / sc).powi(2);
-            }
-            let err = (sum / S::DIM as f64).sqrt();
+            let err = self.error_norm(&err_vec, &x, &x_new);
             let factor = if err == 0.0 {
                 5.0
             } else {
