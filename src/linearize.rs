@@ -192,21 +192,41 @@ impl Report {
     /// The text report.
     pub fn to_text(&self) -> String {
         let mut s = String::new();
-        let w = |s: &mut String, line: String| {
-            s.push_str(&line);
-            s.push('\n');
-        };
-        w(
-            &mut s,
+        self.matrices_text(&mut s);
+        for (title, plane, paper_eq) in [
+            ("Steering", Some(&self.steering), "seed eq. 14"),
+            ("Diving", self.diving.as_ref(), "seed eq. 19"),
+            (
+                "Diving with heave",
+                self.diving_with_heave.as_ref(),
+                "seed eq. 18",
+            ),
+        ] {
+            line(&mut s, String::new());
+            match plane {
+                Some(plane) => plane_text(&mut s, title, plane, paper_eq),
+                None => line(
+                    &mut s,
+                    format!("{title} model: none ({} has no diving input)", self.vehicle),
+                ),
+            }
+        }
+        s
+    }
+
+    /// The trim and the full 12-state `A`, `B` and `bn`.
+    fn matrices_text(&self, s: &mut String) {
+        line(
+            s,
             format!(
                 "{} trimmed at u0 = {} m/s, depth {} m",
                 self.vehicle, self.speed, self.depth
             ),
         );
-        w(&mut s, format!("  {}", self.trim_text));
-        w(&mut s, String::new());
-        w(
-            &mut s,
+        line(s, format!("  {}", self.trim_text));
+        line(s, String::new());
+        line(
+            s,
             format!(
                 "A (12x12): rows x_dot of, columns d/d of {}",
                 RIGID_BODY_STATES.join(" ")
@@ -216,11 +236,11 @@ impl Report {
             let cells: Vec<String> = (0..12)
                 .map(|c| format!("{:11.3e}", self.lin.a[(r, c)]))
                 .collect();
-            w(&mut s, format!("  {name:<6}{}", cells.join("")));
+            line(s, format!("  {name:<6}{}", cells.join("")));
         }
-        w(&mut s, String::new());
-        w(
-            &mut s,
+        line(s, String::new());
+        line(
+            s,
             format!(
                 "B (12x{}): columns {}",
                 self.lin.fin_names.len(),
@@ -231,8 +251,8 @@ impl Report {
             let cells: Vec<String> = (0..self.lin.b.ncols())
                 .map(|c| format!("{:11.3e}", self.lin.b[(r, c)]))
                 .collect();
-            w(
-                &mut s,
+            line(
+                s,
                 format!(
                     "  {name:<6}{}   bn {:10.3e} /rpm",
                     cells.join(""),
@@ -240,78 +260,72 @@ impl Report {
                 ),
             );
         }
-        for (title, plane, paper_eq) in [
-            ("Steering", Some(&self.steering), "seed eq. 14"),
-            ("Diving", self.diving.as_ref(), "seed eq. 19"),
-            (
-                "Diving with heave",
-                self.diving_with_heave.as_ref(),
-                "seed eq. 18",
-            ),
-        ] {
-            w(&mut s, String::new());
-            let Some(plane) = plane else {
-                w(
-                    &mut s,
-                    format!("{title} model: none ({} has no diving input)", self.vehicle),
-                );
-                continue;
-            };
-            w(
-                &mut s,
-                format!(
-                    "{title} model: states [{}], input {}, output {}",
-                    plane.jacobian.states.join(" "),
-                    plane.jacobian.input,
-                    plane.jacobian.output
-                ),
-            );
-            let mut models = vec![("Jacobian sub-block", &plane.jacobian)];
-            if let Some(p) = &plane.paper {
-                models.push((paper_eq, p));
-            }
-            for (label, m) in models {
-                w(&mut s, format!("  {label}:"));
-                for r in 0..m.a.nrows() {
-                    let cells: Vec<String> = (0..m.a.ncols())
-                        .map(|c| format!("{:12.4e}", m.a[(r, c)]))
-                        .collect();
-                    w(
-                        &mut s,
-                        format!(
-                            "    {:<6}{}  | {:12.4e}",
-                            m.states[r],
-                            cells.join(""),
-                            m.b[r]
-                        ),
-                    );
-                }
-                let eig: Vec<String> = m
-                    .eigenvalues()
-                    .iter()
-                    .map(|(re, im)| {
-                        if *im == 0.0 {
-                            format!("{re:.6}")
-                        } else {
-                            format!("{re:.6}{im:+.6}i")
-                        }
-                    })
-                    .collect();
-                w(&mut s, format!("    eigenvalues: {}", eig.join(", ")));
-                let sv = m.controllability_singular_values();
-                w(
-                    &mut s,
-                    format!(
-                        "    controllable: {} (controllability singular values {:.3e} .. {:.3e})",
-                        if m.is_controllable() { "yes" } else { "no" },
-                        sv.first().copied().unwrap_or(0.0),
-                        sv.last().copied().unwrap_or(0.0)
-                    ),
-                );
-            }
-        }
-        s
     }
+}
+
+/// Append `text` and a line end.
+fn line(s: &mut String, text: String) {
+    s.push_str(&text);
+    s.push('\n');
+}
+
+/// A plane's models: the Jacobian sub-block and, when the vehicle has one, the seed
+/// paper's model (`paper_eq`).
+fn plane_text(s: &mut String, title: &str, plane: &PlaneModels, paper_eq: &str) {
+    line(
+        s,
+        format!(
+            "{title} model: states [{}], input {}, output {}",
+            plane.jacobian.states.join(" "),
+            plane.jacobian.input,
+            plane.jacobian.output
+        ),
+    );
+    model_text(s, "Jacobian sub-block", &plane.jacobian);
+    if let Some(p) = &plane.paper {
+        model_text(s, paper_eq, p);
+    }
+}
+
+/// One linear model: `[A | b]`, its eigenvalues and its controllability.
+fn model_text(s: &mut String, label: &str, m: &LinearModel) {
+    line(s, format!("  {label}:"));
+    for r in 0..m.a.nrows() {
+        let cells: Vec<String> = (0..m.a.ncols())
+            .map(|c| format!("{:12.4e}", m.a[(r, c)]))
+            .collect();
+        line(
+            s,
+            format!(
+                "    {:<6}{}  | {:12.4e}",
+                m.states[r],
+                cells.join(""),
+                m.b[r]
+            ),
+        );
+    }
+    let eig: Vec<String> = m
+        .eigenvalues()
+        .iter()
+        .map(|(re, im)| {
+            if *im == 0.0 {
+                format!("{re:.6}")
+            } else {
+                format!("{re:.6}{im:+.6}i")
+            }
+        })
+        .collect();
+    line(s, format!("    eigenvalues: {}", eig.join(", ")));
+    let sv = m.controllability_singular_values();
+    line(
+        s,
+        format!(
+            "    controllable: {} (controllability singular values {:.3e} .. {:.3e})",
+            if m.is_controllable() { "yes" } else { "no" },
+            sv.first().copied().unwrap_or(0.0),
+            sv.last().copied().unwrap_or(0.0)
+        ),
+    );
 }
 
 /// Run `fathom linearize`.

@@ -292,98 +292,120 @@ fn box_plots(
     columns: &[String],
     groups_of: &dyn Fn(usize) -> anyhow::Result<Groups>,
 ) -> anyhow::Result<usize> {
-    let colours = [
-        RGBColor(230, 120, 30),
-        RGBColor(40, 120, 220),
-        RGBColor(60, 170, 80),
-        RGBColor(200, 60, 160),
-        RGBColor(150, 150, 40),
-    ];
     let mut n = 0;
     for (k, metric) in columns.iter().enumerate() {
-        let groups = groups_of(k)?;
-        let mut controllers: Vec<&str> = Vec::new();
-        for ((c, _), _) in &groups {
-            if !controllers.contains(&c.as_str()) {
-                controllers.push(c);
-            }
-        }
-        let stats: Vec<(String, usize, [f64; 6])> = groups
-            .iter()
-            .filter_map(|((c, u), vs)| {
-                let mut v: Vec<f64> = vs.iter().copied().filter(|x| x.is_finite()).collect();
-                if v.is_empty() {
-                    return None;
-                }
-                v.sort_by(f64::total_cmp);
-                let q = |p| sweep::quantile(&v, p);
-                let ci = controllers.iter().position(|x| x == c).unwrap_or(0);
-                Some((
-                    format!("{c} {u}%"),
-                    ci,
-                    [v[0], q(0.25), q(0.5), q(0.75), v[v.len() - 1], q(0.95)],
-                ))
-            })
-            .collect();
-        if stats.is_empty() {
+        let boxes = boxes(&groups_of(k)?);
+        if boxes.is_empty() {
             continue;
         }
-        let lo = stats.iter().map(|s| s.2[0]).fold(f64::INFINITY, f64::min);
-        let hi = stats
-            .iter()
-            .map(|s| s.2[4])
-            .fold(f64::NEG_INFINITY, f64::max);
-        let pad = ((hi - lo) * 0.08).max(hi.abs() * 1e-6).max(1e-12);
-        let mut svg = String::new();
-        {
-            let width = (160 + 90 * stats.len() as u32).max(500);
-            let root = SVGBackend::with_string(&mut svg, (width, 480)).into_drawing_area();
-            root.fill(&WHITE)?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(metric.as_str(), ("sans-serif", 20))
-                .margin(12)
-                .x_label_area_size(60)
-                .y_label_area_size(80)
-                .build_cartesian_2d(0.0..stats.len() as f64, (lo - pad)..(hi + pad))?;
-            let labels: Vec<String> = stats.iter().map(|s| s.0.clone()).collect();
-            chart
-                .configure_mesh()
-                .disable_x_mesh()
-                .x_labels(stats.len() * 2 + 1)
-                .x_label_formatter(&|x| {
-                    let i = x.floor() as usize;
-                    if (x - i as f64 - 0.5).abs() < 0.01 {
-                        labels.get(i).cloned().unwrap_or_default()
-                    } else {
-                        String::new()
-                    }
-                })
-                .y_desc(metric.as_str())
-                .draw()?;
-            for (i, (_, ci, [min, q1, med, q3, max, p95])) in stats.iter().enumerate() {
-                let c = colours[ci % colours.len()];
-                let x = i as f64 + 0.5;
-                let (l, r) = (x - 0.3, x + 0.3);
-                chart.draw_series([Rectangle::new([(l, *q1), (r, *q3)], c.mix(0.35).filled())])?;
-                chart.draw_series([Rectangle::new([(l, *q1), (r, *q3)], c.stroke_width(2))])?;
-                chart.draw_series([PathElement::new(
-                    vec![(l, *med), (r, *med)],
-                    BLACK.stroke_width(2),
-                )])?;
-                chart.draw_series([
-                    PathElement::new(vec![(x, *q3), (x, *max)], c),
-                    PathElement::new(vec![(x, *q1), (x, *min)], c),
-                    PathElement::new(vec![(x - 0.1, *max), (x + 0.1, *max)], c),
-                    PathElement::new(vec![(x - 0.1, *min), (x + 0.1, *min)], c),
-                ])?;
-                chart.draw_series([Circle::new((x, *p95), 4, BLACK.filled())])?;
-            }
-            root.present()?;
-        }
+        let svg = box_plot(metric, &boxes)?;
         outputs.write(&dir.join(format!("{metric}.svg")), svg.as_bytes())?;
         n += 1;
     }
     Ok(n)
+}
+
+/// The boxes' colours, one per controller in the order they first appear.
+const BOX_COLOURS: [RGBColor; 5] = [
+    RGBColor(230, 120, 30),
+    RGBColor(40, 120, 220),
+    RGBColor(60, 170, 80),
+    RGBColor(200, 60, 160),
+    RGBColor(150, 150, 40),
+];
+
+/// One box: its label (`controller level%`), the controller's index (its colour) and
+/// `[min, q1, median, q3, max, p95]`.
+struct BoxStats {
+    label: String,
+    controller: usize,
+    values: [f64; 6],
+}
+
+/// A box for each group with a finite value (the others are left out).
+fn boxes(groups: &Groups) -> Vec<BoxStats> {
+    let mut controllers: Vec<&str> = Vec::new();
+    for ((c, _), _) in groups {
+        if !controllers.contains(&c.as_str()) {
+            controllers.push(c);
+        }
+    }
+    groups
+        .iter()
+        .filter_map(|((c, u), vs)| {
+            let mut v: Vec<f64> = vs.iter().copied().filter(|x| x.is_finite()).collect();
+            if v.is_empty() {
+                return None;
+            }
+            v.sort_by(f64::total_cmp);
+            let q = |p| sweep::quantile(&v, p);
+            Some(BoxStats {
+                label: format!("{c} {u}%"),
+                controller: controllers.iter().position(|x| x == c).unwrap_or(0),
+                values: [v[0], q(0.25), q(0.5), q(0.75), v[v.len() - 1], q(0.95)],
+            })
+        })
+        .collect()
+}
+
+/// The SVG of `metric`'s box plot.
+fn box_plot(metric: &str, boxes: &[BoxStats]) -> anyhow::Result<String> {
+    let lo = boxes
+        .iter()
+        .map(|b| b.values[0])
+        .fold(f64::INFINITY, f64::min);
+    let hi = boxes
+        .iter()
+        .map(|b| b.values[4])
+        .fold(f64::NEG_INFINITY, f64::max);
+    let pad = ((hi - lo) * 0.08).max(hi.abs() * 1e-6).max(1e-12);
+    let mut svg = String::new();
+    {
+        let width = (160 + 90 * boxes.len() as u32).max(500);
+        let root = SVGBackend::with_string(&mut svg, (width, 480)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(metric, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(60)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..boxes.len() as f64, (lo - pad)..(hi + pad))?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(boxes.len() * 2 + 1)
+            .x_label_formatter(&|x| {
+                let i = x.floor() as usize;
+                if (x - i as f64 - 0.5).abs() < 0.01 {
+                    boxes.get(i).map(|b| b.label.clone()).unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            })
+            .y_desc(metric)
+            .draw()?;
+        for (i, b) in boxes.iter().enumerate() {
+            let [min, q1, med, q3, max, p95] = b.values;
+            let c = BOX_COLOURS[b.controller % BOX_COLOURS.len()];
+            let x = i as f64 + 0.5;
+            let (l, r) = (x - 0.3, x + 0.3);
+            chart.draw_series([Rectangle::new([(l, q1), (r, q3)], c.mix(0.35).filled())])?;
+            chart.draw_series([Rectangle::new([(l, q1), (r, q3)], c.stroke_width(2))])?;
+            chart.draw_series([PathElement::new(
+                vec![(l, med), (r, med)],
+                BLACK.stroke_width(2),
+            )])?;
+            chart.draw_series([
+                PathElement::new(vec![(x, q3), (x, max)], c),
+                PathElement::new(vec![(x, q1), (x, min)], c),
+                PathElement::new(vec![(x - 0.1, max), (x + 0.1, max)], c),
+                PathElement::new(vec![(x - 0.1, min), (x + 0.1, min)], c),
+            ])?;
+            chart.draw_series([Circle::new((x, p95), 4, BLACK.filled())])?;
+        }
+        root.present()?;
+    }
+    Ok(svg)
 }
 
 /// Results, summary and plots of a complete sweep into `dir`; `write_results` writes the
@@ -479,34 +501,8 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let provenance = provenance_of(args, &plan, &scene, &source.text, shard);
     let mut part = partial::Partial::open(&target, &provenance, &columns, &runs, args.resume)?;
     let resumed = part.rows;
-    // Ctrl-C stops the sweep after its current chunk.
-    let stop = crate::run::stop_on_ctrl_c();
-    let bar = progress_bar(args.quiet, runs.len(), resumed);
     let started = Instant::now();
-    let mut sink = |rows: &[Row]| {
-        part.append(rows).map_err(|e| fathom_sim::SimError::Scene {
-            key: "output".into(),
-            message: format!("{}: {e}", target.display()),
-        })
-    };
-    sweep::sweep_into(
-        &scene,
-        &runs[resumed..],
-        args.threads,
-        &stop,
-        &|| bar.inc(1),
-        &mut sink,
-    )
-    .map_err(Failure::run)?;
-    bar.finish_and_clear();
-    if part.rows < runs.len() {
-        return Err(Failure::run(anyhow::anyhow!(
-            "interrupted after {} of {} runs: {} keeps them; run the same command with --resume to continue",
-            part.rows,
-            runs.len(),
-            part.path().display()
-        )));
-    }
+    stream_runs(args, &scene, &runs, &mut part, &target)?;
     let wall = started.elapsed().as_secs_f64();
     let done = |what: String| {
         format!(
@@ -539,6 +535,45 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     };
     if !args.quiet {
         println!("{}: {written}", scene.name);
+    }
+    Ok(())
+}
+
+/// Run what `part` does not hold yet of `runs`, appending each chunk of rows to it as it
+/// completes; Ctrl-C stops after the current chunk, with an error that says how to resume.
+fn stream_runs(
+    args: &SweepArgs,
+    scene: &fathom_scene::Scene,
+    runs: &[SweepRun],
+    part: &mut partial::Partial,
+    target: &Path,
+) -> Result<(), Failure> {
+    let resumed = part.rows;
+    let stop = crate::run::stop_on_ctrl_c();
+    let bar = progress_bar(args.quiet, runs.len(), resumed);
+    let mut sink = |rows: &[Row]| {
+        part.append(rows).map_err(|e| fathom_sim::SimError::Scene {
+            key: "output".into(),
+            message: format!("{}: {e}", target.display()),
+        })
+    };
+    sweep::sweep_into(
+        scene,
+        &runs[resumed..],
+        args.threads,
+        &stop,
+        &|| bar.inc(1),
+        &mut sink,
+    )
+    .map_err(Failure::run)?;
+    bar.finish_and_clear();
+    if part.rows < runs.len() {
+        return Err(Failure::run(anyhow::anyhow!(
+            "interrupted after {} of {} runs: {} keeps them; run the same command with --resume to continue",
+            part.rows,
+            runs.len(),
+            part.path().display()
+        )));
     }
     Ok(())
 }

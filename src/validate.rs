@@ -6,7 +6,7 @@
 //! largest error, and the table says at which amplitude the fit first drops below 90 %.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use fathom_model::fidelity::{Fit, Manoeuvre, ManoeuvreSpec, Plane, Response, fit, run_manoeuvre};
@@ -361,20 +361,7 @@ fn plot(cases: &[&Case], title: &str) -> anyhow::Result<String> {
 
 /// Run `fathom validate`.
 pub fn run(args: &ValidateArgs) -> Result<(), Failure> {
-    if args.speed.is_empty() || args.amplitudes_deg.is_empty() {
-        return Err(bad_input(
-            "give at least one --speed and one --amplitudes-deg",
-        ));
-    }
-    if let Some(a) = args
-        .amplitudes_deg
-        .iter()
-        .find(|a| !(a.is_finite() && **a > 0.0 && **a <= 90.0))
-    {
-        return Err(bad_input(format!(
-            "--amplitudes-deg: {a} is not in (0, 90] deg"
-        )));
-    }
+    check_args(args)?;
     struct Cases<'a>(&'a ValidateArgs);
     impl VehicleVisitor for Cases<'_> {
         type Output = Result<Vec<Case>, Failure>;
@@ -398,29 +385,8 @@ pub fn run(args: &ValidateArgs) -> Result<(), Failure> {
         outputs.write(path, text.as_bytes()).map_err(Failure::run)?;
     }
     if let Some(path) = &args.recording {
-        let mut series: Vec<fathom_rerun::Series> = Vec::new();
-        for c in &cases {
-            let (_, scale) = unit(c.plane);
-            let base = format!(
-                "validate/{}/{}/u{}/a{}deg",
-                c.plane.name(),
-                c.manoeuvre.name(),
-                c.speed,
-                c.amplitude_deg
-            );
-            let r = &c.response;
-            let scaled = |y: &[f64]| y.iter().map(|v| v * scale).collect::<Vec<f64>>();
-            series.push((
-                format!("{base}/nonlinear"),
-                r.t.clone(),
-                scaled(&r.nonlinear),
-            ));
-            for (i, (model, _)) in c.fits.iter().enumerate() {
-                series.push((format!("{base}/{model}"), r.t.clone(), scaled(&r.linear[i])));
-            }
-        }
         let tmp = outputs.add(path).map_err(Failure::run)?;
-        fathom_rerun::write_series(&tmp, &series).map_err(Failure::run)?;
+        fathom_rerun::write_series(&tmp, &recording_series(&cases)).map_err(Failure::run)?;
     }
     if let Some(path) = &args.markdown {
         outputs
@@ -428,27 +394,84 @@ pub fn run(args: &ValidateArgs) -> Result<(), Failure> {
             .map_err(Failure::run)?;
     }
     if let Some(dir) = &args.plots {
-        for (speed_ix, &speed) in args.speed.iter().enumerate() {
-            for plane in [Plane::Steering, Plane::Diving] {
-                for m in Manoeuvre::ALL {
-                    let group: Vec<&Case> = cases
-                        .iter()
-                        .filter(|c| c.plane == plane && c.manoeuvre == m && c.speed_ix == speed_ix)
-                        .collect();
-                    let title = format!(
-                        "{} {}: {} at u0 = {speed} m/s",
-                        cases_vehicle(args),
-                        plane.name(),
-                        m.name()
-                    );
-                    let svg = plot(&group, &title).map_err(Failure::run)?;
-                    let path = dir.join(format!("{}_{}_{speed}.svg", plane.name(), m.name()));
-                    outputs.write(&path, svg.as_bytes()).map_err(Failure::run)?;
-                }
+        write_plots(&mut outputs, dir, args, &cases)?;
+    }
+    outputs.commit(true).map_err(Failure::run)?;
+    Ok(())
+}
+
+/// At least one speed and one amplitude, each amplitude in (0, 90] deg.
+fn check_args(args: &ValidateArgs) -> Result<(), Failure> {
+    if args.speed.is_empty() || args.amplitudes_deg.is_empty() {
+        return Err(bad_input(
+            "give at least one --speed and one --amplitudes-deg",
+        ));
+    }
+    if let Some(a) = args
+        .amplitudes_deg
+        .iter()
+        .find(|a| !(a.is_finite() && **a > 0.0 && **a <= 90.0))
+    {
+        return Err(bad_input(format!(
+            "--amplitudes-deg: {a} is not in (0, 90] deg"
+        )));
+    }
+    Ok(())
+}
+
+/// Every case's responses as recording series: the nonlinear one and each linear model's,
+/// under `validate/<plane>/<manoeuvre>/u<speed>/a<amplitude>deg/`, in display units.
+fn recording_series(cases: &[Case]) -> Vec<fathom_rerun::Series> {
+    let mut series: Vec<fathom_rerun::Series> = Vec::new();
+    for c in cases {
+        let (_, scale) = unit(c.plane);
+        let base = format!(
+            "validate/{}/{}/u{}/a{}deg",
+            c.plane.name(),
+            c.manoeuvre.name(),
+            c.speed,
+            c.amplitude_deg
+        );
+        let r = &c.response;
+        let scaled = |y: &[f64]| y.iter().map(|v| v * scale).collect::<Vec<f64>>();
+        series.push((
+            format!("{base}/nonlinear"),
+            r.t.clone(),
+            scaled(&r.nonlinear),
+        ));
+        for (i, (model, _)) in c.fits.iter().enumerate() {
+            series.push((format!("{base}/{model}"), r.t.clone(), scaled(&r.linear[i])));
+        }
+    }
+    series
+}
+
+/// One SVG per speed, plane and manoeuvre, every amplitude and model overlaid.
+fn write_plots(
+    outputs: &mut OutputSet,
+    dir: &Path,
+    args: &ValidateArgs,
+    cases: &[Case],
+) -> Result<(), Failure> {
+    for (speed_ix, &speed) in args.speed.iter().enumerate() {
+        for plane in [Plane::Steering, Plane::Diving] {
+            for m in Manoeuvre::ALL {
+                let group: Vec<&Case> = cases
+                    .iter()
+                    .filter(|c| c.plane == plane && c.manoeuvre == m && c.speed_ix == speed_ix)
+                    .collect();
+                let title = format!(
+                    "{} {}: {} at u0 = {speed} m/s",
+                    cases_vehicle(args),
+                    plane.name(),
+                    m.name()
+                );
+                let svg = plot(&group, &title).map_err(Failure::run)?;
+                let path = dir.join(format!("{}_{}_{speed}.svg", plane.name(), m.name()));
+                outputs.write(&path, svg.as_bytes()).map_err(Failure::run)?;
             }
         }
     }
-    outputs.commit(true).map_err(Failure::run)?;
     Ok(())
 }
 
