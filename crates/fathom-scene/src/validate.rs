@@ -2,7 +2,8 @@
 
 use crate::{
     ControllerSet, ControllerSpec, CurrentSpec, CurrentVariation, ObstacleShape, OpenLoopSpec,
-    PidSpec, Plane, PlantKind, Reference, Scene, TableReference, WaypointsReference, WorldSpec,
+    PidSpec, Plane, PlantKind, Reference, Scene, Schedule, TableReference, WaypointsReference,
+    WorldSpec,
 };
 
 type Check = Result<(), (String, String)>;
@@ -159,6 +160,8 @@ fn station(s: &Scene, c: &ControllerSet, base: &str) -> Check {
     Ok(())
 }
 
+/// Every `[[controller]]` set: a unique name, its station keeping, its schedules and a
+/// controller for each plane the plant and the references call for.
 fn controller_sets(s: &Scene) -> Check {
     if s.controllers.is_empty() {
         return Err(("name".into(), "the scene has no [[controller]]".into()));
@@ -179,67 +182,72 @@ fn controller_sets(s: &Scene) -> Check {
         }
         station(s, c, &base)?;
         for (name, sched) in &c.schedule {
-            let key = format!("{base}.schedule.{name}");
-            if s.plant.kind == PlantKind::Linear {
-                return Err((
-                    key,
-                    "a linear plant has no command channels to schedule".into(),
-                ));
-            }
-            if sched.values.is_empty() || sched.times.len() != sched.values.len() {
-                return Err((
-                    format!("{key}.times"),
-                    format!(
-                        "{} times for {} values (one time per value, at least one)",
-                        sched.times.len(),
-                        sched.values.len()
-                    ),
-                ));
-            }
-            times(&format!("{key}.times"), &sched.times)?;
-            if sched.values.iter().any(|v| !v.is_finite()) {
-                return Err((format!("{key}.values"), "values must be finite".into()));
-            }
+            schedule(s, &format!("{base}.schedule.{name}"), sched)?;
         }
         for (plane, spec) in [(Plane::Steering, &c.steering), (Plane::Diving, &c.diving)] {
-            let pname = plane.name();
-            let path = format!("{base}.{pname}");
-            match spec {
-                Some(spec) => {
-                    if s.plant.kind == PlantKind::Linear && s.plant.plane != Some(plane) {
-                        return Err((
-                            path,
-                            format!(
-                                "the plant is linear in the other plane; remove this {pname} controller"
-                            ),
-                        ));
-                    }
-                    controller(&path, spec)?;
-                    if !spec.is_open_loop() {
-                        let reference = match plane {
-                            Plane::Steering => &s.reference.steering,
-                            Plane::Diving => &s.reference.diving,
-                        };
-                        if reference.is_none() {
-                            return Err((
-                                path,
-                                format!(
-                                    "a closed-loop {pname} controller needs [reference.{pname}]"
-                                ),
-                            ));
-                        }
-                    }
-                }
-                None => {
-                    if s.plant.kind == PlantKind::Linear && s.plant.plane == Some(plane) {
-                        return Err((
-                            base.clone(),
-                            format!("the linear {pname} plant needs a {pname} controller here"),
-                        ));
-                    }
-                }
-            }
+            plane_controller(s, &base, plane, spec.as_ref())?;
         }
+    }
+    Ok(())
+}
+
+/// A command schedule at `key`: a nonlinear plant, one finite value per valid time.
+fn schedule(s: &Scene, key: &str, sched: &Schedule) -> Check {
+    if s.plant.kind == PlantKind::Linear {
+        return Err((
+            key.to_owned(),
+            "a linear plant has no command channels to schedule".into(),
+        ));
+    }
+    if sched.values.is_empty() || sched.times.len() != sched.values.len() {
+        return Err((
+            format!("{key}.times"),
+            format!(
+                "{} times for {} values (one time per value, at least one)",
+                sched.times.len(),
+                sched.values.len()
+            ),
+        ));
+    }
+    times(&format!("{key}.times"), &sched.times)?;
+    if sched.values.iter().any(|v| !v.is_finite()) {
+        return Err((format!("{key}.values"), "values must be finite".into()));
+    }
+    Ok(())
+}
+
+/// The controller of `plane` in the set at `base`: present where a linear plant in that
+/// plane needs it, absent where a linear plant is in the other plane, valid, and with a
+/// reference to follow when it closes the loop.
+fn plane_controller(s: &Scene, base: &str, plane: Plane, spec: Option<&ControllerSpec>) -> Check {
+    let pname = plane.name();
+    let linear_in = |p: Plane| s.plant.kind == PlantKind::Linear && s.plant.plane == Some(p);
+    let Some(spec) = spec else {
+        if linear_in(plane) {
+            return Err((
+                base.to_owned(),
+                format!("the linear {pname} plant needs a {pname} controller here"),
+            ));
+        }
+        return Ok(());
+    };
+    let path = format!("{base}.{pname}");
+    if s.plant.kind == PlantKind::Linear && !linear_in(plane) {
+        return Err((
+            path,
+            format!("the plant is linear in the other plane; remove this {pname} controller"),
+        ));
+    }
+    controller(&path, spec)?;
+    let reference = match plane {
+        Plane::Steering => &s.reference.steering,
+        Plane::Diving => &s.reference.diving,
+    };
+    if !spec.is_open_loop() && reference.is_none() {
+        return Err((
+            path,
+            format!("a closed-loop {pname} controller needs [reference.{pname}]"),
+        ));
     }
     Ok(())
 }
