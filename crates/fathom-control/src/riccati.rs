@@ -31,6 +31,35 @@ pub fn care(
     h.view_mut((0, n), (n, n)).copy_from(&(-&g));
     h.view_mut((n, 0), (n, n)).copy_from(&(-q));
     h.view_mut((n, n), (n, n)).copy_from(&(-a.transpose()));
+    let z = matrix_sign(h)?;
+    let p = riccati_from_sign(&z)?;
+    let mut p = 0.5 * (&p + p.transpose());
+    let residual = |p: &DMatrix<f64>| {
+        let res = a.transpose() * p + p * a - p * &g * p + q;
+        let scale = (a.transpose() * p).abs().max() + q.abs().max();
+        res.abs().max() / scale.max(1e-300)
+    };
+    // A nearly uncontrollable pair leaves the sign iteration's P inaccurate: Newton
+    // (Kleinman) steps refine it; well-conditioned solutions are left as they are.
+    if residual(&p) > 1e-12 {
+        p = kleinman(a, &g, q, p, &residual);
+    }
+    let stabilizing = (a - &g * &p)
+        .complex_eigenvalues()
+        .iter()
+        .all(|e| e.re < 0.0);
+    if !p.iter().all(|v| v.is_finite()) || residual(&p) > 1e-9 || !stabilizing {
+        return Err(ControlError::NoRiccatiSolution {
+            reason: "residual too large",
+        });
+    }
+    Ok(p)
+}
+
+/// The matrix sign function of the Hamiltonian `h` (2n x 2n) by the scaled Newton iteration
+/// `Z <- (c Z + (c Z)^-1)/2`, `c = |det Z|^(-1/2n)` (Roberts 1971).
+fn matrix_sign(h: DMatrix<f64>) -> Result<DMatrix<f64>, ControlError> {
+    let n = h.nrows() / 2;
     let mut z = h;
     let mut converged = false;
     for _ in 0..200 {
@@ -59,6 +88,13 @@ pub fn care(
             reason: "sign iteration did not converge",
         });
     }
+    Ok(z)
+}
+
+/// P from the sign `z = [W11, W12; W21, W22]` of the Hamiltonian: the least-squares solution
+/// of `[W12; W22 + I] P = -[W11 + I; W21]` (Gardiner and Laub 1986).
+fn riccati_from_sign(z: &DMatrix<f64>) -> Result<DMatrix<f64>, ControlError> {
+    let n = z.nrows() / 2;
     let w11 = z.view((0, 0), (n, n)).clone_owned();
     let w12 = z.view((0, n), (n, n)).clone_owned();
     let w21 = z.view((n, 0), (n, n)).clone_owned();
@@ -70,33 +106,11 @@ pub fn care(
     let mut rhs = DMatrix::zeros(2 * n, n);
     rhs.view_mut((0, 0), (n, n)).copy_from(&(-(w11 + &eye)));
     rhs.view_mut((n, 0), (n, n)).copy_from(&(-w21));
-    let p =
-        lhs.svd(true, true)
-            .solve(&rhs, 1e-14)
-            .map_err(|_| ControlError::NoRiccatiSolution {
-                reason: "least-squares solve failed",
-            })?;
-    let mut p = 0.5 * (&p + p.transpose());
-    let residual = |p: &DMatrix<f64>| {
-        let res = a.transpose() * p + p * a - p * &g * p + q;
-        let scale = (a.transpose() * p).abs().max() + q.abs().max();
-        res.abs().max() / scale.max(1e-300)
-    };
-    // A nearly uncontrollable pair leaves the sign iteration's P inaccurate: Newton
-    // (Kleinman) steps refine it; well-conditioned solutions are left as they are.
-    if residual(&p) > 1e-12 {
-        p = kleinman(a, &g, q, p, &residual);
-    }
-    let stabilizing = (a - &g * &p)
-        .complex_eigenvalues()
-        .iter()
-        .all(|e| e.re < 0.0);
-    if !p.iter().all(|v| v.is_finite()) || residual(&p) > 1e-9 || !stabilizing {
-        return Err(ControlError::NoRiccatiSolution {
-            reason: "residual too large",
-        });
-    }
-    Ok(p)
+    lhs.svd(true, true)
+        .solve(&rhs, 1e-14)
+        .map_err(|_| ControlError::NoRiccatiSolution {
+            reason: "least-squares solve failed",
+        })
 }
 
 /// Newton's method on the Riccati equation (Kleinman 1968): from a stabilizing `p`, each

@@ -159,19 +159,7 @@ pub fn run_manoeuvre<V: Trimmable>(
         nonlinear: Vec::with_capacity(steps + 1),
         linear: vec![Vec::with_capacity(steps + 1); models.len()],
     };
-    // Which way does +fin drive the switching angle? From the first linear model's input
-    // gain on the rate that integrates into it (r for psi, q for theta).
-    let drive = models
-        .first()
-        .map(|m| {
-            let rate = m
-                .states
-                .iter()
-                .position(|s| *s == "r" || *s == "q")
-                .unwrap_or(0);
-            m.b[rate].signum()
-        })
-        .unwrap_or(1.0);
+    let drive = fin_drive(models);
     let mut zigzag = spec.amplitude;
     let mut command = trim.u;
     for k in 0..=steps {
@@ -199,13 +187,8 @@ pub fn run_manoeuvre<V: Trimmable>(
         }
         let mut f = |_t: f64, x: &V::State| vehicle.xdot(x, &command, &Current::NONE);
         x = crate::integrators::rk4_step(&mut f, t, &x, spec.h)?;
-        for (i, m) in models.iter().enumerate() {
-            let xi = &xl[i];
-            let k1 = m.xdot(xi, delta);
-            let k2 = m.xdot(&(xi + &k1 * (spec.h / 2.0)), delta);
-            let k3 = m.xdot(&(xi + &k2 * (spec.h / 2.0)), delta);
-            let k4 = m.xdot(&(xi + &k3 * spec.h), delta);
-            xl[i] = xi + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (spec.h / 6.0);
+        for (xi, m) in xl.iter_mut().zip(models) {
+            *xi = linear_rk4_step(m, xi, delta, spec.h);
         }
         if !x.is_finite() {
             return Err(ModelError::NonFinite {
@@ -217,4 +200,29 @@ pub fn run_manoeuvre<V: Trimmable>(
         }
     }
     Ok(resp)
+}
+
+/// Which way +fin drives the switching angle of a zig-zag: the sign of the first linear
+/// model's input gain on the rate that integrates into it (r for psi, q for theta).
+fn fin_drive(models: &[&LinearModel]) -> f64 {
+    models
+        .first()
+        .map(|m| {
+            let rate = m
+                .states
+                .iter()
+                .position(|s| *s == "r" || *s == "q")
+                .unwrap_or(0);
+            m.b[rate].signum()
+        })
+        .unwrap_or(1.0)
+}
+
+/// One classic RK4 step of `x_dot = A x + b delta` over `h`, `delta` held.
+fn linear_rk4_step(m: &LinearModel, xi: &DVector<f64>, delta: f64, h: f64) -> DVector<f64> {
+    let k1 = m.xdot(xi, delta);
+    let k2 = m.xdot(&(xi + &k1 * (h / 2.0)), delta);
+    let k3 = m.xdot(&(xi + &k2 * (h / 2.0)), delta);
+    let k4 = m.xdot(&(xi + &k3 * h), delta);
+    xi + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0)
 }
