@@ -15,8 +15,9 @@ type Pick = fn(&PlaneSample) -> f64;
 type Curve = Vec<(f64, f64)>;
 type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
-/// The runs' line colours, in scene order (repeating beyond six).
-const COLOURS: [RGBColor; 6] = [
+/// The controllers' colours in every SVG (the runs of a figure, the boxes of a sweep's
+/// plots), in scene order, repeating beyond six.
+pub(crate) const COLOURS: [RGBColor; 6] = [
     RGBColor(230, 120, 30),
     RGBColor(40, 120, 220),
     RGBColor(60, 170, 80),

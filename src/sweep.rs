@@ -10,6 +10,7 @@ use fathom_sim::sweep::{self, Groups, Row, Shard, SummaryRow, SweepPlan, SweepRu
 use plotters::prelude::*;
 
 use crate::failure::{Failure, bad_input};
+use crate::figures::COLOURS;
 use crate::run::load_scene;
 use fathom::output::OutputSet;
 
@@ -305,15 +306,6 @@ fn box_plots(
     Ok(n)
 }
 
-/// The boxes' colours, one per controller in the order they first appear.
-const BOX_COLOURS: [RGBColor; 5] = [
-    RGBColor(230, 120, 30),
-    RGBColor(40, 120, 220),
-    RGBColor(60, 170, 80),
-    RGBColor(200, 60, 160),
-    RGBColor(150, 150, 40),
-];
-
 /// One box: its label (`controller level%`), the controller's index (its colour) and
 /// `[min, q1, median, q3, max, p95]`.
 struct BoxStats {
@@ -386,7 +378,7 @@ fn box_plot(metric: &str, boxes: &[BoxStats]) -> anyhow::Result<String> {
             .draw()?;
         for (i, b) in boxes.iter().enumerate() {
             let [min, q1, med, q3, max, p95] = b.values;
-            let c = BOX_COLOURS[b.controller % BOX_COLOURS.len()];
+            let c = COLOURS[b.controller % COLOURS.len()];
             let x = i as f64 + 0.5;
             let (l, r) = (x - 0.3, x + 0.3);
             chart.draw_series([Rectangle::new([(l, q1), (r, q3)], c.mix(0.35).filled())])?;
