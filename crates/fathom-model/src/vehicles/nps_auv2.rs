@@ -714,7 +714,7 @@ impl NpsAuv2 {
             u_r,
             v_r,
             w_r,
-            p: pr,
+            pr,
             q,
             r,
         } = *flow;
@@ -761,7 +761,7 @@ impl NpsAuv2 {
             u_r,
             v_r,
             w_r,
-            p: pr,
+            pr,
             q,
             r,
         } = *flow;
@@ -825,13 +825,14 @@ impl NpsAuv2 {
 }
 
 /// The body's velocity relative to the water (m/s) and its rates (rad/s): what the force
-/// terms of [`NpsAuv2`] read.
+/// terms of [`NpsAuv2`] read. The roll rate p is `pr`, as in MSS's formulas beside the
+/// parameters `p`.
 #[derive(Debug, Clone, Copy)]
 struct Flow {
     u_r: f64,
     v_r: f64,
     w_r: f64,
-    p: f64,
+    pr: f64,
     q: f64,
     r: f64,
 }
@@ -911,7 +912,7 @@ impl Vehicle for NpsAuv2 {
             u_r,
             v_r,
             w_r,
-            p: pr,
+            pr,
             q,
             r,
         };
