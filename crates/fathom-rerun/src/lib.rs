@@ -499,6 +499,50 @@ mod tests {
     }
 
     #[test]
+    fn the_statics_are_sent_before_any_series() {
+        // So that Rerun encodes them while the run goes on, not in the tail the run waits
+        // for (docs/PERFORMANCE.md, "Recording overhead"). The trajectories are static but
+        // drawn at the end.
+        use fathom_sim::Recorder;
+        let mem = demo_samples();
+        let (mut rec, storage) = super::RerunRecorder::memory().expect("sink");
+        rec.begin(mem.info.as_ref().expect("info")).expect("begin");
+        for (r, s) in &mem.samples {
+            rec.record(r, s).expect("record");
+        }
+        rec.finish().expect("finish");
+        drop(rec);
+        let bytes = storage.drain_as_bytes().expect("bytes");
+        let mut order: Vec<(String, bool)> = Vec::new();
+        for msg in re_log_encoding::DecoderApp::decode_lazy(bytes.as_slice()) {
+            if let re_log_types::LogMsg::ArrowMsg(store, arrow) = msg.expect("decodes") {
+                let chunk = re_chunk::Chunk::from_arrow_msg(&arrow).expect("chunk");
+                let path = chunk.entity_path().to_string();
+                // The blueprint is its own store, sent at once.
+                if store.is_recording() && !path.ends_with("/trajectory") {
+                    order.push((path, chunk.is_static()));
+                }
+            }
+        }
+        let first_series = order.iter().position(|(_, st)| !st).expect("series");
+        assert!(
+            order[..first_series]
+                .iter()
+                .any(|(p, _)| p.starts_with("/plots")),
+            "{order:?}"
+        );
+        let late: Vec<&String> = order[first_series..]
+            .iter()
+            .filter(|(_, st)| *st)
+            .map(|(p, _)| p)
+            .collect();
+        assert!(
+            late.is_empty(),
+            "static chunks after the first series: {late:?}"
+        );
+    }
+
+    #[test]
     fn a_recorder_dropped_without_finish_keeps_what_it_was_given() {
         use fathom_sim::Recorder;
         let mem = demo_samples();
