@@ -4,6 +4,7 @@
 //! thread, from a copy of the [`RunInfo`].
 
 use fathom_model::Plane;
+use fathom_sim::world::Mesh;
 use fathom_sim::{RecordError, RunInfo};
 use rerun::RecordingStream;
 use rerun::blueprint::{
@@ -15,6 +16,10 @@ use crate::backend;
 
 /// The series of one plane, in the order of [`plane_paths`].
 pub(crate) const PLANE_SERIES: usize = 7;
+
+/// The plane series of the raw reference, in [`plane_paths`]: the same for every run, so
+/// logged and styled by the first run only.
+pub(crate) const REFERENCE: usize = 3;
 
 /// Each run's colour in every view, by its index.
 pub(crate) fn colour(run: usize) -> [u8; 3] {
@@ -74,14 +79,10 @@ pub(crate) fn log_statics(rec: &RecordingStream, info: &RunInfo) -> Result<(), R
     world(rec, info)?;
     for (i, run) in info.runs.iter().enumerate() {
         if !info.linear {
-            let (v, t) = &info.hull;
             let [r, g, b] = colour(i);
-            let v: Vec<[f32; 3]> = v.iter().map(|p| p.map(|c| c as f32)).collect();
             rec.log_static(
                 format!("world/{run}/vehicle"),
-                &rerun::Mesh3D::new(v)
-                    .with_triangle_indices(t.iter().copied())
-                    .with_albedo_factor(rerun::components::AlbedoFactor::from([r, g, b, 255])),
+                &mesh(&info.hull, [r, g, b, 255]),
             )
             .map_err(backend)?;
         }
@@ -123,22 +124,23 @@ fn world(rec: &RecordingStream, info: &RunInfo) -> Result<(), RecordError> {
     let Some(w) = &info.world else {
         return Ok(());
     };
-    for (name, (v, t)) in &w.meshes {
+    for (name, m) in &w.meshes {
         let (path, colour) = if name == "seabed" {
             ("world/seabed".to_owned(), [150, 120, 80, 255])
         } else {
             (format!("world/obstacles/{name}"), [120, 120, 130, 255])
         };
-        let v: Vec<[f32; 3]> = v.iter().map(|p| p.map(|c| c as f32)).collect();
-        rec.log_static(
-            path,
-            &rerun::Mesh3D::new(v)
-                .with_triangle_indices(t.iter().copied())
-                .with_albedo_factor(rerun::components::AlbedoFactor::from(colour)),
-        )
-        .map_err(backend)?;
+        rec.log_static(path, &mesh(m, colour)).map_err(backend)?;
     }
     Ok(())
+}
+
+/// A triangle mesh (NED, m) in one colour.
+fn mesh((v, t): &Mesh, rgba: [u8; 4]) -> rerun::Mesh3D {
+    let v: Vec<[f32; 3]> = v.iter().map(|p| p.map(|c| c as f32)).collect();
+    rerun::Mesh3D::new(v)
+        .with_triangle_indices(t.iter().copied())
+        .with_albedo_factor(rerun::components::AlbedoFactor::from(rgba))
 }
 
 /// The names and colours of one plane's series of run `i` (the output and its prefiltered
@@ -167,12 +169,11 @@ fn plane_styles(
     let paths = plane_paths(plane, run, info);
     for (k, ((path, width), label)) in paths.into_iter().zip(labels).enumerate() {
         let colours = match (k, width) {
-            (3, _) => vec![rerun::Color::from_rgb(200, 200, 200)],
+            (REFERENCE, _) => vec![rerun::Color::from_rgb(200, 200, 200)],
             (_, 2) => vec![solid, pale],
             _ => vec![solid],
         };
-        // The raw reference is the same for every run: styled (and logged) once.
-        if k != 3 || i == 0 {
+        if k != REFERENCE || i == 0 {
             rec.log_static(
                 path.as_str(),
                 &rerun::SeriesLines::new()

@@ -19,7 +19,7 @@ use rerun::RecordingStream;
 
 use crate::backend;
 use crate::decimate::Door;
-use crate::layout::PLANE_SERIES;
+use crate::layout::{PLANE_SERIES, REFERENCE};
 
 /// Rows per `send_columns` chunk, at most.
 pub(crate) const BATCH: usize = 4096;
@@ -39,9 +39,6 @@ const AUX_EVERY: u64 = 4;
 
 /// The values of a plane row: `[x0 x1 x2 x_d2 y_ref u sigma e e_hat]`.
 pub(crate) const PLANE_ROW: usize = 9;
-
-/// The plane series of the raw reference (logged by the first run only).
-const REFERENCE: usize = 3;
 
 /// Something to log on the worker, in order with the streams' rows (the statics at the
 /// start, an event, contact arrows).
