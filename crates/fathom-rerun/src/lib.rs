@@ -471,14 +471,25 @@ mod tests {
         assert_eq!(b.t.len(), 2);
     }
 
-    /// Rows per entity path in a recording's bytes (decoded with rerun's own decoder).
+    /// A recording's chunks in stream order (decoded with rerun's own decoder), each with
+    /// whether it belongs to the recording's store (not the blueprint's).
+    fn chunks(rrd: &[u8]) -> Vec<(bool, re_chunk::Chunk)> {
+        re_log_encoding::DecoderApp::decode_lazy(rrd)
+            .filter_map(|msg| match msg.expect("decodes") {
+                re_log_types::LogMsg::ArrowMsg(store, arrow) => Some((
+                    store.is_recording(),
+                    re_chunk::Chunk::from_arrow_msg(&arrow).expect("chunk"),
+                )),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Rows per entity path in a recording's bytes.
     fn rows_by_entity(rrd: &[u8]) -> std::collections::BTreeMap<String, usize> {
         let mut rows = std::collections::BTreeMap::new();
-        for msg in re_log_encoding::DecoderApp::decode_lazy(rrd) {
-            if let re_log_types::LogMsg::ArrowMsg(_, arrow) = msg.expect("decodes") {
-                let chunk = re_chunk::Chunk::from_arrow_msg(&arrow).expect("chunk");
-                *rows.entry(chunk.entity_path().to_string()).or_default() += chunk.num_rows();
-            }
+        for (_, chunk) in chunks(rrd) {
+            *rows.entry(chunk.entity_path().to_string()).or_default() += chunk.num_rows();
         }
         rows
     }
@@ -513,17 +524,13 @@ mod tests {
         rec.finish().expect("finish");
         drop(rec);
         let bytes = storage.drain_as_bytes().expect("bytes");
-        let mut order: Vec<(String, bool)> = Vec::new();
-        for msg in re_log_encoding::DecoderApp::decode_lazy(bytes.as_slice()) {
-            if let re_log_types::LogMsg::ArrowMsg(store, arrow) = msg.expect("decodes") {
-                let chunk = re_chunk::Chunk::from_arrow_msg(&arrow).expect("chunk");
-                let path = chunk.entity_path().to_string();
-                // The blueprint is its own store, sent at once.
-                if store.is_recording() && !path.ends_with("/trajectory") {
-                    order.push((path, chunk.is_static()));
-                }
-            }
-        }
+        // The blueprint is its own store, sent at once.
+        let order: Vec<(String, bool)> = chunks(&bytes)
+            .into_iter()
+            .filter(|(recording, _)| *recording)
+            .map(|(_, c)| (c.entity_path().to_string(), c.is_static()))
+            .filter(|(path, _)| !path.ends_with("/trajectory"))
+            .collect();
         let first_series = order.iter().position(|(_, st)| !st).expect("series");
         assert!(
             order[..first_series]
