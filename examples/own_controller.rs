@@ -7,23 +7,23 @@
 
 use fathom::model::Plane;
 use fathom::scene::SceneSource;
-use fathom::sim::{Run, Scenario};
+use fathom::sim::{Plan, Run};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/demo.toml");
     let mut scene = SceneSource::new(path, std::fs::read_to_string(path)?).parse()?;
     scene.simulation.duration = 60.0;
-    let scenario = Scenario::build(&scene)?;
+    let plan = Plan::resolve(&scene)?;
 
     let psi_d = 45f64.to_radians();
     let (kp, kd) = (0.8, 3.0);
-    let mut run = Run::new(&scenario, 0)?;
+    let mut run = Run::new(&plan, 0)?;
     while !run.is_done() {
         let [_, r, psi] = run
             .plane_state(Plane::Steering)
             .ok_or("no steering")?
             .into();
-        run.set_plane_command(Plane::Steering, kp * (psi - psi_d) + kd * r);
+        run.set_plane_command(Plane::Steering, kp * (psi - psi_d) + kd * r)?;
         run.step(&mut [])?;
     }
     let psi = run.plane_state(Plane::Steering).ok_or("no steering")?[2];

@@ -9,7 +9,7 @@
 use fathom::control::{Plant, SlidingSurface, pid};
 use fathom::model::Plane;
 use fathom::scene::SceneSource;
-use fathom::sim::Scenario;
+use fathom::sim::Plan;
 use nalgebra::{Complex, DMatrix};
 
 const PAPER_S: [(Plane, [f64; 3]); 2] = [
@@ -33,7 +33,7 @@ fn models(model: &str) -> Result<fathom::model::PerPlane<Plant>, Box<dyn std::er
          [reference.diving]\nkind = \"constant\"\nvalue = 0.0\n[[controller]]\nname = \"c\"\ndiving = {{ kind = \"pid\", kp = 0.0, ki = 0.0, kd = 0.0 }}\n"
     );
     let scene = SceneSource::new("models.toml", text).parse()?;
-    Ok(Scenario::build(&scene)?.nominal)
+    Ok(Plan::resolve(&scene)?.nominal)
 }
 
 /// The closed loop of plant `p` under PID (Kp, Ki, Kd) on `e = y - y_d` with the derivative

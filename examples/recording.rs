@@ -8,7 +8,7 @@ use std::sync::atomic::AtomicBool;
 
 use fathom::rerun::RerunRecorder;
 use fathom::scene::SceneSource;
-use fathom::sim::{Recorder, Scenario};
+use fathom::sim::{Plan, Recorder};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = concat!(
@@ -17,7 +17,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let mut scene = SceneSource::new(path, std::fs::read_to_string(path)?).parse()?;
     scene.simulation.duration = 30.0;
-    let scenario = Scenario::build(&scene)?;
+    let plan = Plan::resolve(&scene)?;
 
     let out = std::path::Path::new("out/example.rrd");
     std::fs::create_dir_all("out")?;
@@ -25,7 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let outcome = {
         let mut recorders: Vec<&mut dyn Recorder> = vec![&mut rec];
         fathom::sim::run(
-            &scenario,
+            &plan,
             &mut recorders,
             &AtomicBool::new(false),
             &mut |_, _| {},

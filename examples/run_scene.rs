@@ -6,19 +6,19 @@
 use std::sync::atomic::AtomicBool;
 
 use fathom::scene::SceneSource;
-use fathom::sim::{MemoryRecorder, Recorder, Scenario};
+use fathom::sim::{MemoryRecorder, Plan, Recorder};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/demo.toml");
     let scene = SceneSource::new(path, std::fs::read_to_string(path)?).parse()?;
-    let scenario = Scenario::build(&scene)?;
+    let plan = Plan::resolve(&scene)?;
 
     // Keep the samples in memory (a CsvRecorder or the Rerun recorder go here too).
     let mut memory = MemoryRecorder::default();
     let outcome = {
         let mut recorders: Vec<&mut dyn Recorder> = vec![&mut memory];
         fathom::sim::run(
-            &scenario,
+            &plan,
             &mut recorders,
             &AtomicBool::new(false),
             &mut |_, _| {},

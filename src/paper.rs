@@ -18,7 +18,7 @@ use std::sync::atomic::AtomicBool;
 
 use fathom_model::Plane;
 use fathom_scene::SceneSource;
-use fathom_sim::{PlaneMetrics, RunMetrics, Scenario};
+use fathom_sim::{Plan, PlaneMetrics, RunMetrics};
 
 /// A quantity of one plane's metrics, as a table shows it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -464,8 +464,8 @@ fn value(runs: &BTreeMap<String, Vec<RunMetrics>>, c: &Cell) -> Result<f64, Stri
 fn run_scene(path: &Path) -> Result<Vec<RunMetrics>, Box<dyn std::error::Error>> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let scene = SceneSource::new(path, text).parse()?;
-    let scenario = Scenario::build(&scene)?;
-    let outcome = fathom_sim::run(&scenario, &mut [], &AtomicBool::new(false), &mut |_, _| {})?;
+    let plan = Plan::resolve(&scene)?;
+    let outcome = fathom_sim::run(&plan, &mut [], &AtomicBool::new(false), &mut |_, _| {})?;
     if let Some(f) = outcome.failures.first() {
         return Err(format!("{}: {f}", path.display()).into());
     }

@@ -9,7 +9,7 @@ use clap::Args;
 use fathom_model::Plane;
 use fathom_rerun::RerunRecorder;
 use fathom_scene::{Scene, SceneSource};
-use fathom_sim::{CsvRecorder, Recorder, RunMetrics, Scenario, SimError};
+use fathom_sim::{CsvRecorder, Plan, Recorder, RunMetrics, SimError};
 
 use crate::failure::{Failure, bad_input};
 use fathom::output::OutputSet;
@@ -119,9 +119,9 @@ pub fn load_scene(path: &Path) -> Result<(SceneSource, Scene), Failure> {
     Ok((source, scene))
 }
 
-/// Build a scenario, mapping errors that name a scene key back to the file.
-pub fn build(source: &SceneSource, scene: &Scene) -> Result<Scenario, Failure> {
-    Scenario::build(scene).map_err(|e| sim_to_failure(source, e))
+/// Build a plan, mapping errors that name a scene key back to the file.
+pub fn build(source: &SceneSource, scene: &Scene) -> Result<Plan, Failure> {
+    Plan::resolve(scene).map_err(|e| sim_to_failure(source, e))
 }
 
 fn sim_to_failure(source: &SceneSource, e: SimError) -> Failure {
@@ -182,11 +182,6 @@ fn summary_line(m: &RunMetrics) -> String {
 /// The scene of `fathom run`, with the command line's overrides.
 fn scene_for_run(args: &RunArgs) -> Result<(SceneSource, Scene), Failure> {
     let (source, mut scene) = load_scene(&args.scene)?;
-    if let Some(d) = args.duration {
-        scene
-            .set_duration(d)
-            .map_err(|e| bad_input(format!("--duration: {e}")))?;
-    }
     if !args.controllers.is_empty() {
         check_controller_names(&scene, &args.controllers, &args.scene)?;
         scene
@@ -287,7 +282,13 @@ pub(crate) fn stop_on_ctrl_c() -> Arc<AtomicBool> {
 /// Run `fathom run`.
 pub fn run(args: &RunArgs) -> Result<(), Failure> {
     let (source, scene) = scene_for_run(args)?;
-    let scenario = build(&source, &scene)?;
+    let mut plan = build(&source, &scene)?;
+    if let Some(d) = args.duration {
+        plan = plan.with_duration(d).map_err(|e| match e {
+            SimError::Scene { message, .. } => bad_input(format!("--duration: {message}")),
+            other => Failure::run(other),
+        })?;
+    }
     // Every output is reserved (checked) before anything is written.
     let mut outputs = OutputSet::new();
     let mut reserve = |arg: &Option<PathBuf>, scene: &Option<PathBuf>| {
@@ -319,7 +320,7 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     let started = Instant::now();
     let mut pace = args.realtime.map(Pace::new);
     let outcome = fathom_sim::run_paced(
-        &scenario,
+        &plan,
         &mut recorders.all(),
         &stop,
         &mut |done, total| {
@@ -339,9 +340,8 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     let outcome = outcome.map_err(|e| sim_to_failure(&source, e))?;
     let complete = outcome.failures.is_empty();
     if let Some(tmp) = &metrics_tmp {
-        let text = serde_json::to_string_pretty(&outcome.document(&scenario))
-            .map_err(Failure::run)?
-            + "\n";
+        let text =
+            serde_json::to_string_pretty(&outcome.document(&plan)).map_err(Failure::run)? + "\n";
         std::fs::write(tmp, text)
             .map_err(|e| Failure::run(anyhow::anyhow!("cannot write {}: {e}", tmp.display())))?;
     }

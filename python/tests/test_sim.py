@@ -80,6 +80,27 @@ def test_sim_left_alone_is_the_cli_run(fathom_bin, root, tmp_path):
         assert np.array_equal(block.signals[name], col, equal_nan=True)
 
 
+def test_sim_with_a_changed_initial_state_is_the_cli_run_of_the_edited_scene(
+        fathom_bin, root, tmp_path):
+    """`reset(initial=...)` and `duration=` change the plan, not a copy of the scene: the run
+    equals `fathom run` of the scene file edited the same way, bit for bit."""
+    text = (root / "scenes" / "demo.toml").read_text()
+    edited = text.replace("initial = { z = 10.0 }", "initial = { z = 12.0, psi_deg = 20.0 }")
+    assert edited != text
+    path = tmp_path / "edited.toml"
+    path.write_text(edited)
+    expected = cli_run(fathom_bin, root, path, tmp_path, "--duration", "15")
+    first = expected["controller"] == expected["controller"][0]
+    sim = fathom.Sim(root / "scenes" / "demo.toml", duration=15)
+    sim.reset(initial={"psi_deg": 20.0, "z": 12.0})
+    assert sim.initial == {"z": 12.0, "psi_deg": 20.0}
+    while not sim.done:
+        sim.step(steps=100)
+    for name, col in expected.items():
+        if name != "controller":
+            assert np.array_equal(sim.signals[name], col[first], equal_nan=True), name
+
+
 def test_driving_a_fin_and_a_command(root):
     scene = root / "scenes" / "demo.toml"
     sim = fathom.Sim(scene, drive=["steering"])
@@ -104,7 +125,7 @@ def test_reset_initial_and_seed(root):
     obs = sim.observation()
     assert obs["vehicle_psi"] == pytest.approx(np.deg2rad(20.0))
     assert obs["vehicle_z"] == 12.0
-    with pytest.raises(ValueError, match="unknown field `depth`"):
+    with pytest.raises(ValueError, match="no initial-state key `depth`"):
         sim.reset(initial={"depth": 3.0})
     with pytest.raises(ValueError, match="must be finite"):
         sim.reset(initial={"z": float("nan")})

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use fathom::scene::{Scene, SceneSource};
-use fathom::sim::{Scenario, SimError};
+use fathom::sim::{Plan, SimError};
 use pyo3::prelude::*;
 
 use crate::errors::{run_error, scene_error, value_error};
@@ -12,6 +12,8 @@ use crate::errors::{run_error, scene_error, value_error};
 pub struct Loaded {
     pub source: SceneSource,
     pub scene: Scene,
+    /// The duration the plan simulates instead of the scene's.
+    pub duration: Option<f64>,
 }
 
 /// A path (`str` or `os.PathLike`) or TOML text: a `str` holding a newline or `=` is the
@@ -35,8 +37,8 @@ fn source_of(obj: &Bound<'_, PyAny>) -> PyResult<SceneSource> {
     Ok(SceneSource::new(path, text))
 }
 
-/// Read and validate a scene (errors: `fathom.SceneError` at file:line), with the
-/// duration and seed overrides applied.
+/// Read and validate a scene (errors: `fathom.SceneError` at file:line), with the seed
+/// override applied; the duration applies to the plan ([`Loaded::build`]).
 pub fn load(
     py: Python<'_>,
     obj: &Bound<'_, PyAny>,
@@ -47,21 +49,27 @@ pub fn load(
     let mut scene = source
         .parse_with_files(|p| std::fs::read_to_string(p))
         .map_err(|e| scene_error(py, &e))?;
-    if let Some(d) = duration {
-        scene
-            .set_duration(d)
-            .map_err(|e| value_error(format!("duration: {e}")))?;
-    }
     if let Some(s) = seed {
         scene.reseed(s);
     }
-    Ok(Loaded { source, scene })
+    Ok(Loaded {
+        source,
+        scene,
+        duration,
+    })
 }
 
 impl Loaded {
-    /// The scenario, its errors located in the scene file as the CLI locates them.
-    pub fn build(&self, py: Python<'_>) -> PyResult<Scenario> {
-        Scenario::build(&self.scene).map_err(|e| sim_error(py, &self.source, e))
+    /// The plan, its errors located in the scene file as the CLI locates them.
+    pub fn build(&self, py: Python<'_>) -> PyResult<Plan> {
+        let plan = Plan::resolve(&self.scene).map_err(|e| sim_error(py, &self.source, e))?;
+        match self.duration {
+            Some(d) => plan.with_duration(d).map_err(|e| match e {
+                SimError::Scene { message, .. } => value_error(format!("duration: {message}")),
+                other => run_error(error_chain(&other)),
+            }),
+            None => Ok(plan),
+        }
     }
 }
 

@@ -5,7 +5,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use fathom::model::Plane;
 use fathom::output::OutputSet;
-use fathom::sim::{Recorder, Run, Scenario, SignalRecorder, run_info};
+use fathom::sim::{Plan, Recorder, Run, SignalRecorder};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -62,23 +62,17 @@ fn drive_of(drive: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(String, Option<f6
 
 /// `initial` with the keys of `d` set (a scene's `[vehicle] initial` names and units).
 fn with_initial(
-    initial: fathom::scene::InitialState,
+    mut initial: fathom::scene::InitialState,
     d: &Bound<'_, PyDict>,
 ) -> PyResult<fathom::scene::InitialState> {
-    let mut value = serde_json::to_value(initial).map_err(|e| value_error(e.to_string()))?;
     for (k, v) in d.iter() {
         let key: String = k.extract()?;
         let x: f64 = v
             .extract()
             .map_err(|_| value_error(format!("initial `{key}` must be a number")))?;
-        if !x.is_finite() {
-            return Err(value_error(format!(
-                "initial `{key}` must be finite, got {x}"
-            )));
-        }
-        value[key.as_str()] = serde_json::json!(x);
+        initial.set(&key, x).map_err(value_error)?;
     }
-    serde_json::from_value(value).map_err(|e| value_error(format!("initial: {e}")))
+    Ok(initial)
 }
 
 fn wrap_pi(a: f64) -> f64 {
@@ -95,7 +89,7 @@ fn wrap_pi(a: f64) -> f64 {
 #[pyclass(module = "fathom._fathom", unsendable)]
 pub struct Sim {
     loaded: Loaded,
-    scenario: Scenario,
+    plan: Plan,
     set: usize,
     run: Run,
     signals: SignalRecorder,
@@ -103,12 +97,10 @@ pub struct Sim {
     /// Each driven channel's magnitude limit (what `act` scales [-1, 1] by); none for a
     /// command channel without a limit given.
     drive_limits: Vec<Option<f64>>,
-    /// The failure's event has been recorded.
-    ended: bool,
     row: Vec<f64>,
 }
 
-fn controller_index(sc: &Scenario, controller: &Bound<'_, PyAny>) -> PyResult<usize> {
+fn controller_index(sc: &Plan, controller: &Bound<'_, PyAny>) -> PyResult<usize> {
     let sets = &sc.scene.controllers;
     let names = || {
         sets.iter()
@@ -166,15 +158,12 @@ impl Sim {
             })
     }
 
-    /// A new run of the scenario (after a reset), its signals started afresh.
+    /// A new run of the plan (after a reset), its signals started afresh.
     fn start(&mut self, py: Python<'_>) -> PyResult<()> {
         let src = &self.loaded.source;
-        self.run = Run::new(&self.scenario, self.set).map_err(|e| sim_error(py, src, e))?;
+        self.run = Run::new(&self.plan, self.set).map_err(|e| sim_error(py, src, e))?;
         self.signals = SignalRecorder::default();
-        let info = run_info(&self.scenario, false).map_err(|e| sim_error(py, src, e))?;
-        self.signals.begin(&info).map_err(run_error)?;
-        self.ended = false;
-        Ok(())
+        fathom::sim::begin(&self.plan, &mut [&mut self.signals]).map_err(|e| sim_error(py, src, e))
     }
 
     /// The commands of one `step` call, resolved to channels.
@@ -220,7 +209,7 @@ impl Sim {
         if !self.run.is_done() && self.run.step_index() == self.run.total_steps() {
             self.step_once(commands)?;
         }
-        self.note_end()
+        Ok(())
     }
 
     fn step_once(&mut self, commands: &[(Channel, f64)]) -> PyResult<()> {
@@ -228,25 +217,12 @@ impl Sim {
             match c {
                 Channel::Plane(p) => self.run.set_plane_command(*p, *v),
                 Channel::Command(name) => self.run.set_command(name, *v),
-            };
+            }
+            .map_err(|e| value_error(e.to_string()))?;
         }
         self.run
             .step(&mut [&mut self.signals])
             .map_err(|e| run_error(error_chain(&e)))
-    }
-
-    /// After the run ended early: its event, once (as `fathom run` records it).
-    fn note_end(&mut self) -> PyResult<()> {
-        if self.run.is_done() && !self.ended {
-            self.ended = true;
-            if let Some(f) = self.run.failure() {
-                let t = self.run.t();
-                let message = f.to_string();
-                let name = self.run.name().to_owned();
-                self.signals.event(&name, t, &message).map_err(run_error)?;
-            }
-        }
-        Ok(())
     }
 
     /// The current sample's values: the [`Columns`] then the [`DERIVED`] errors.
@@ -278,21 +254,20 @@ impl Sim {
         drive: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let loaded = load(py, scene, duration, seed)?;
-        let scenario = loaded.build(py)?;
+        let plan = loaded.build(py)?;
         let set = match controller {
-            Some(c) if !c.is_none() => controller_index(&scenario, c)?,
+            Some(c) if !c.is_none() => controller_index(&plan, c)?,
             _ => 0,
         };
-        let run = Run::new(&scenario, set).map_err(|e| sim_error(py, &loaded.source, e))?;
+        let run = Run::new(&plan, set).map_err(|e| sim_error(py, &loaded.source, e))?;
         let mut sim = Self {
             loaded,
-            scenario,
+            plan,
             set,
             run,
             signals: SignalRecorder::default(),
             drive: Vec::new(),
             drive_limits: Vec::new(),
-            ended: false,
             row: Vec::new(),
         };
         sim.start(py)?;
@@ -324,33 +299,35 @@ impl Sim {
         seed: Option<u64>,
         initial: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<()> {
+        let src = &self.loaded.source;
         if let Some(d) = initial {
-            let init = with_initial(self.loaded.scene.vehicle.initial, d)?;
-            self.loaded.scene.vehicle.initial = init;
-            // Read when a run starts (the trim and the designs do not depend on it).
-            self.scenario.scene.vehicle.initial = init;
+            let init = with_initial(self.plan.initial(), d)?;
+            self.plan = self
+                .plan
+                .clone()
+                .with_initial(init)
+                .map_err(|e| sim_error(py, src, e))?;
         }
         if let Some(s) = seed
             && self.loaded.scene.reseed(s)
         {
-            self.scenario = self.loaded.build(py)?;
+            let initial = self.plan.initial();
+            let plan = self.loaded.build(py)?;
+            self.plan = plan
+                .with_initial(initial)
+                .map_err(|e| sim_error(py, src, e))?;
         }
         self.start(py)
     }
 
     /// The scene's initial-state keys that are set, `{key: value}` (`z`, `psi_deg`, ...).
     #[getter]
-    fn initial<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let text = serde_json::to_string(&self.loaded.scene.vehicle.initial)
-            .map_err(|e| value_error(e.to_string()))?;
-        let all = py.import("json")?.call_method1("loads", (text,))?;
+    fn initial<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let set = PyDict::new(py);
-        for (k, v) in all.cast::<PyDict>()?.iter() {
-            if !v.is_none() {
-                set.set_item(k, v)?;
-            }
+        for (k, v) in self.plan.initial().given() {
+            set.set_item(k, v)?;
         }
-        Ok(set.into_any())
+        Ok(set)
     }
 
     /// Advance `steps` integration steps (fewer when the run ends), holding `commands` over
@@ -424,13 +401,13 @@ impl Sim {
     /// Integration step (s).
     #[getter]
     fn dt(&self) -> f64 {
-        self.scenario.scene.simulation.step
+        self.plan.clock.h
     }
 
     /// Control period (s).
     #[getter]
     fn control_period(&self) -> f64 {
-        self.scenario.scene.simulation.control_period()
+        self.plan.clock.control_period
     }
 
     /// `True` once the run reached its duration or stopped early.
@@ -484,15 +461,11 @@ impl Sim {
         self.drive.iter().map(|c| c.name().to_owned()).collect()
     }
 
-    /// The magnitude limit of a channel: a plane input's limit (`fin_max`, or the
+    /// The magnitude limit of a channel: a plane input's limit (`input_max`, or the
     /// vehicle's own), None for a command channel without one.
     fn limit(&self, name: &str) -> PyResult<Option<f64>> {
         Ok(match self.channel(name)? {
-            Channel::Plane(p) => {
-                let default = self.scenario.input_limit[p];
-                let spec = self.scenario.scene.controllers[self.set].plane(p);
-                Some(spec.map_or(default, |c| c.fin_max_or(default)))
-            }
+            Channel::Plane(p) => self.run.input_limit(p),
             Channel::Command(_) => None,
         })
     }
@@ -555,7 +528,7 @@ impl Sim {
     fn __repr__(&self) -> String {
         format!(
             "fathom.Sim({:?}, controller={:?}, t={})",
-            self.scenario.scene.name,
+            self.plan.scene.name,
             self.run.name(),
             self.run.t()
         )
@@ -586,7 +559,7 @@ pub fn run_scene<'py>(
     seed: Option<u64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let loaded = load(py, scene, duration, seed)?;
-    let scenario = loaded.build(py)?;
+    let plan = loaded.build(py)?;
     let mut outputs = OutputSet::new();
     let mut rerun = match &recording {
         Some(path) => {
@@ -612,7 +585,7 @@ pub fn run_scene<'py>(
                 stop.store(true, Ordering::Relaxed);
             }
         };
-        fathom::sim::run(&scenario, &mut recorders, &stop, &mut progress)
+        fathom::sim::run(&plan, &mut recorders, &stop, &mut progress)
             .map_err(|e| sim_error(py, &loaded.source, e))?
     };
     drop(rerun);
@@ -626,8 +599,8 @@ pub fn run_scene<'py>(
     let out = PyDict::new(py);
     out.set_item("signals", d)?;
     out.set_item("controller", PyList::new(py, &signals.runs)?)?;
-    let metrics = serde_json::to_string(&outcome.document(&scenario))
-        .map_err(|e| run_error(e.to_string()))?;
+    let metrics =
+        serde_json::to_string(&outcome.document(&plan)).map_err(|e| run_error(e.to_string()))?;
     out.set_item("metrics", metrics)?;
     out.set_item("events", signals.events.clone())?;
     let failures: Vec<String> = outcome.failures.iter().map(|f| error_chain(f)).collect();

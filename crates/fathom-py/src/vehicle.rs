@@ -295,7 +295,7 @@ impl Vehicle {
             file: None,
             definition: definition(py, model, file)?,
         };
-        let inner = fathom::sim::scenario::vehicle_of(&spec).map_err(|e| match e {
+        let inner = fathom::sim::plan::vehicle_of(&spec).map_err(|e| match e {
             fathom::sim::SimError::Scene { key, message } => {
                 value_error(format!("{key}: {message}"))
             }

@@ -9,7 +9,7 @@ use std::sync::atomic::AtomicBool;
 use criterion::{Criterion, criterion_group, criterion_main};
 use fathom_rerun::RerunRecorder;
 use fathom_scene::SceneSource;
-use fathom_sim::{Recorder, Scenario};
+use fathom_sim::{Plan, Recorder};
 
 /// `scenes/paper/diving_disturbance_40.toml` with its UDE-SMC only, logged at 20 Hz.
 const SCENE: &str = r#"
@@ -42,7 +42,7 @@ fn benches(c: &mut Criterion) {
     let scene = SceneSource::new("bench.toml", SCENE)
         .parse()
         .expect("scene");
-    let sc = Scenario::build(&scene).expect("scenario");
+    let sc = Plan::resolve(&scene).expect("plan");
     let stop = AtomicBool::new(false);
     let path = std::env::temp_dir().join(format!("fathom-bench-{}.rrd", std::process::id()));
     let mut g = c.benchmark_group("diving_2000s");

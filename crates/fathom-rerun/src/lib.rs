@@ -23,12 +23,12 @@
 //! ```
 //! use std::sync::atomic::AtomicBool;
 //! use fathom_rerun::RerunRecorder;
-//! use fathom_sim::{Recorder, Scenario};
+//! use fathom_sim::{Recorder, Plan};
 //! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/paper/steering_nominal.toml");
 //! let mut scene =
 //!     fathom_scene::SceneSource::new(path, std::fs::read_to_string(path)?).parse()?;
 //! scene.simulation.duration = 20.0;
-//! let sc = Scenario::build(&scene)?;
+//! let sc = Plan::resolve(&scene)?;
 //! let (mut rec, storage) = RerunRecorder::memory()?;
 //! {
 //!     let mut recs: Vec<&mut dyn Recorder> = vec![&mut rec];
@@ -502,7 +502,7 @@ mod tests {
             .parse()
             .expect("scene");
         scene.simulation.duration = 3.0;
-        let sc = fathom_sim::Scenario::build(&scene).expect("scenario");
+        let sc = fathom_sim::Plan::resolve(&scene).expect("plan");
         let mut mem = fathom_sim::MemoryRecorder::default();
         let stop = std::sync::atomic::AtomicBool::new(false);
         fathom_sim::run(&sc, &mut [&mut mem], &stop, &mut |_, _| {}).expect("run");

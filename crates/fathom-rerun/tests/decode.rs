@@ -8,7 +8,7 @@ use std::sync::atomic::AtomicBool;
 
 use fathom_rerun::RerunRecorder;
 use fathom_scene::SceneSource;
-use fathom_sim::{MemoryRecorder, Recorder, Scenario};
+use fathom_sim::{MemoryRecorder, Plan, Recorder};
 
 /// Decode a recording with rerun's own decoder (then delete it): rows per entity path.
 fn rows_by_entity(path: &std::path::Path) -> BTreeMap<String, u64> {
@@ -60,7 +60,7 @@ fn recording_decodes_with_the_expected_entities_and_rows() {
     let scene = SceneSource::new("decode.toml", SCENE)
         .parse()
         .expect("scene");
-    let sc = Scenario::build(&scene).expect("scenario");
+    let sc = Plan::resolve(&scene).expect("plan");
     let path = std::env::temp_dir().join(format!("fathom-decode-{}.rrd", std::process::id()));
     let mut mem = MemoryRecorder::default();
     {
@@ -142,7 +142,7 @@ fn a_world_recording_holds_the_seabed_obstacles_rays_and_path() {
     let scene = SceneSource::new("world.toml", WORLD_SCENE)
         .parse()
         .expect("scene");
-    let sc = Scenario::build(&scene).expect("scenario");
+    let sc = Plan::resolve(&scene).expect("plan");
     let path = std::env::temp_dir().join(format!("fathom-decode-world-{}.rrd", std::process::id()));
     {
         let mut rr = RerunRecorder::to_file(&path).expect("file sink");

@@ -146,7 +146,14 @@ impl SceneSource {
     }
 
     fn toml_error(&self, e: &toml::de::Error) -> SceneError {
-        let message = e.message().trim().to_owned();
+        let mut message = e.message().trim().to_owned();
+        // A missing key whose misspelling the table has (`kinddx` for a tagged table's
+        // `kind`): name the misspelt key, as an unknown one, so it is found and corrected.
+        if let (Some(s), Some(name)) = (e.span(), missing_field(&message))
+            && let Some(typo) = misspelling_in_table(&self.text, s.start, name)
+        {
+            message = format!("unknown field `{typo}`, expected `{name}`");
+        }
         let message = match suggest(&message) {
             Some(s) => format!("{message}; did you mean `{s}`?"),
             None => message,
@@ -199,30 +206,58 @@ fn unknown_field(message: &str) -> Option<&str> {
     message.strip_prefix("unknown field `")?.split('`').next()
 }
 
-/// The span of `name = ...` in the table that starts at byte `from` (the table's header or
-/// inline table, up to the next `[` header).
-fn key_in_table(text: &str, from: usize, name: &str) -> Option<std::ops::Range<usize>> {
-    let mut offset = text.get(..from)?.rfind('\n').map_or(0, |i| i + 1);
-    for (n, line) in text.get(offset..)?.split_inclusive('\n').enumerate() {
+/// The `x` of serde's "missing field `x`".
+fn missing_field(message: &str) -> Option<&str> {
+    message.strip_prefix("missing field `")?.split('`').next()
+}
+
+/// The keys (`name = ...`) of the table that starts at byte `from` (the table's header or
+/// inline table, up to the next `[` header), with their spans.
+fn keys_in_table(text: &str, from: usize) -> Vec<(&str, std::ops::Range<usize>)> {
+    let mut keys = Vec::new();
+    let Some(mut offset) = text.get(..from).map(|t| t.rfind('\n').map_or(0, |i| i + 1)) else {
+        return keys;
+    };
+    for (n, line) in text[offset..].split_inclusive('\n').enumerate() {
         if n > 0 && line.trim_start().starts_with('[') {
-            return None;
+            break;
         }
         let code = line.split('#').next().unwrap_or("");
-        let mut search = 0;
-        while let Some(i) = code[search..].find(name) {
-            let start = search + i;
-            let before = code[..start].chars().next_back();
-            let after = code[start + name.len()..].trim_start();
-            if before.is_none_or(|c| c.is_whitespace() || c == '{' || c == ',')
-                && after.starts_with('=')
-            {
-                return Some(offset + start..offset + start + name.len());
+        for (i, _) in code.match_indices('=') {
+            let before = code[..i].trim_end();
+            let start = before
+                .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '-'))
+                .map_or(0, |j| j + 1);
+            let head = before[..start].trim_end();
+            let name = &before[start..];
+            if !name.is_empty() && (head.is_empty() || head.ends_with(['{', ','])) {
+                keys.push((name, offset + start..offset + start + name.len()));
             }
-            search = start + name.len();
         }
         offset += line.len();
     }
-    None
+    keys
+}
+
+/// The span of `name = ...` in the table that starts at byte `from`.
+fn key_in_table(text: &str, from: usize, name: &str) -> Option<std::ops::Range<usize>> {
+    keys_in_table(text, from)
+        .into_iter()
+        .find_map(|(k, span)| (k == name).then_some(span))
+}
+
+/// A key of the table at `from` that looks like a misspelling of the missing key `name`:
+/// at least as long as it less one, at most two edits away (`kinddx`, `knd` for `kind`;
+/// not `kd`, a PID gain).
+fn misspelling_in_table<'t>(text: &'t str, from: usize, name: &str) -> Option<&'t str> {
+    keys_in_table(text, from)
+        .into_iter()
+        .map(|(k, _)| k)
+        .filter(|k| *k != name && k.len() + 1 >= name.len())
+        .map(|k| (strsim::levenshtein(k, name), k))
+        .filter(|(d, _)| *d <= 2)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k)
 }
 
 /// From serde's "unknown field `x`, expected one of `a`, `b`" pick the nearest valid key.

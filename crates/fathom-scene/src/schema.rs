@@ -95,7 +95,7 @@ pub struct VehicleSpec {
     /// Parameter overrides by name (SNAME names such as `Z_w`, or `weight`, `z_g`, ...).
     #[serde(default)]
     pub params: BTreeMap<String, f64>,
-    /// Initial state; unset components come from the trim at `plant.speed`.
+    /// Initial state; an unset `u` is `plant.speed`, an unset propeller the trim's there.
     #[serde(default, deserialize_with = "crate::table::one")]
     pub initial: InitialState,
     /// For `model = "file"`: the vehicle file, relative to the scene (default: the shipped
@@ -126,6 +126,75 @@ pub struct InitialState {
     pub delta_r_deg: Option<f64>,
     pub delta_s_deg: Option<f64>,
     pub n_rpm: Option<f64>,
+}
+
+impl InitialState {
+    /// The keys, as a scene's `[vehicle] initial` names them.
+    pub const KEYS: [&'static str; 15] = [
+        "u",
+        "v",
+        "w",
+        "p",
+        "q",
+        "r",
+        "x",
+        "y",
+        "z",
+        "phi_deg",
+        "theta_deg",
+        "psi_deg",
+        "delta_r_deg",
+        "delta_s_deg",
+        "n_rpm",
+    ];
+
+    fn slot(&mut self, key: &str) -> Option<&mut Option<f64>> {
+        Some(match key {
+            "u" => &mut self.u,
+            "v" => &mut self.v,
+            "w" => &mut self.w,
+            "p" => &mut self.p,
+            "q" => &mut self.q,
+            "r" => &mut self.r,
+            "x" => &mut self.x,
+            "y" => &mut self.y,
+            "z" => &mut self.z,
+            "phi_deg" => &mut self.phi_deg,
+            "theta_deg" => &mut self.theta_deg,
+            "psi_deg" => &mut self.psi_deg,
+            "delta_r_deg" => &mut self.delta_r_deg,
+            "delta_s_deg" => &mut self.delta_s_deg,
+            "n_rpm" => &mut self.n_rpm,
+            _ => return None,
+        })
+    }
+
+    /// Set the component `key` (a scene key, in its unit) to `value`; `Err` for a key the
+    /// table does not have or a value that is not finite.
+    pub fn set(&mut self, key: &str, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("initial `{key}` must be finite, got {value}"));
+        }
+        match self.slot(key) {
+            Some(slot) => {
+                *slot = Some(value);
+                Ok(())
+            }
+            None => Err(format!(
+                "no initial-state key `{key}`; the keys are: {}",
+                Self::KEYS.join(", ")
+            )),
+        }
+    }
+
+    /// The components that are set, as `(key, value)` in the order of [`Self::KEYS`].
+    pub fn given(&self) -> Vec<(&'static str, f64)> {
+        let mut copy = *self;
+        Self::KEYS
+            .iter()
+            .filter_map(|k| copy.slot(k).and_then(|v| v.map(|v| (*k, v))))
+            .collect()
+    }
 }
 
 /// Linear or nonlinear plant.
@@ -161,8 +230,10 @@ pub struct PlantSpec {
     /// Linear model the controllers are designed on (and, for a linear plant, simulated);
     /// default: the paper's where the vehicle has them, else the Jacobian's.
     pub model: Option<LinearModelKind>,
-    /// Trim forward speed (m/s): the linearization point and the initial speed.
-    pub speed: f64,
+    /// Trim forward speed (m/s): the linearization point and the initial speed. Needed only
+    /// where a trim is used (a linear plant, a designed controller, an initial speed or
+    /// propeller speed left to the trim); given, the trim is always made.
+    pub speed: Option<f64>,
     /// Propeller command (rpm); default: the trim propeller speed.
     pub propeller_rpm: Option<f64>,
 }

@@ -29,6 +29,19 @@ impl Parts {
         }
     }
 
+    /// When the table lacks `tag`, a key that looks like a misspelling of it (`kinddx`,
+    /// `knd`, `shapes`): at least as long as the tag less one, at most two edits away.
+    fn misspelt(&self, tag: &str) -> Option<String> {
+        if self.0.contains_key(tag) {
+            return None;
+        }
+        self.0
+            .keys()
+            .filter(|k| k.len() + 1 >= tag.len() && strsim::levenshtein(k, tag) <= 2)
+            .min_by_key(|k| strsim::levenshtein(k, tag))
+            .cloned()
+    }
+
     /// The rest as the kind enum `K`, tagged by `tag` (`default_kind` when absent); a
     /// missing key of the kind reads "a `<kind>` <what> needs `<key>`".
     pub fn kind<K: DeserializeOwned, E: Error>(
@@ -37,6 +50,7 @@ impl Parts {
         default_kind: Option<&str>,
         what: &str,
     ) -> Result<K, E> {
+        let misspelt = self.misspelt(tag);
         if let (false, Some(d)) = (self.0.contains_key(tag), default_kind) {
             self.0.insert(tag.into(), toml::Value::String(d.into()));
         }
@@ -49,6 +63,11 @@ impl Parts {
         toml::Value::Table(self.0)
             .try_into()
             .map_err(|e: toml::de::Error| {
+                if let Some(k) = &misspelt {
+                    // Read as serde's own message, so the key's line is found and the tag
+                    // suggested: a typo in the tag itself reads as no kind at all otherwise.
+                    return E::custom(format!("unknown field `{k}`, expected `{tag}`"));
+                }
                 let m = e.message();
                 match m.strip_prefix("missing field `") {
                     Some(rest) => E::custom(format!(

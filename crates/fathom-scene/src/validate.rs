@@ -115,7 +115,9 @@ fn simulation(s: &Scene) -> Check {
 
 /// The plant: speed, propeller, plane.
 fn plant(s: &Scene) -> Check {
-    positive("plant.speed", s.plant.speed, "the trim speed (m/s)")?;
+    if let Some(speed) = s.plant.speed {
+        positive("plant.speed", speed, "the trim speed (m/s)")?;
+    }
     if let Some(n) = s.plant.propeller_rpm
         && !n.is_finite()
     {

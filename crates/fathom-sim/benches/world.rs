@@ -135,7 +135,7 @@ fn contact_benches(c: &mut Criterion) {
     let scene = SceneSource::new(root.join("resting.toml"), RESTING)
         .parse_with_files(|p| std::fs::read_to_string(p))
         .expect("scene");
-    let sc = fathom_sim::Scenario::build(&scene).expect("scenario");
+    let sc = fathom_sim::Plan::resolve(&scene).expect("plan");
     let mut run = fathom_sim::Run::new(&sc, 0).expect("run");
     // Settle first, so every step below is in resting contact.
     while run.t() < 20.0 {

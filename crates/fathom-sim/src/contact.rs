@@ -29,7 +29,7 @@ use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::shape::SharedShape;
 
-use crate::world::{Bound, Grid, ned_pose};
+use crate::geometry::{Bound, Grid, ned_pose};
 
 /// The smallest impact speed a contact's damping is scaled by (m/s): a contact that
 /// begins slower (resting, sliding into touch) is damped as one of this speed.

@@ -66,6 +66,14 @@ pub enum SimError {
     /// A recorder failed.
     #[error("recording failed")]
     Record(#[from] RecordError),
+    /// A command for a channel the run does not have (an override from outside).
+    #[error("no channel `{name}` to drive; this run has: {available}")]
+    NoChannel {
+        /// The channel asked for.
+        name: String,
+        /// The channels the run has, comma-separated.
+        available: String,
+    },
     /// The run was interrupted (Ctrl-C) at this time.
     #[error("interrupted at t = {t_secs:.3} s")]
     Interrupted {

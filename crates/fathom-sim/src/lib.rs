@@ -8,7 +8,7 @@
 //! controller set from outside; [`run`] steps every set of a scenario.
 //!
 //! ```
-//! use fathom_sim::{Run, Scenario};
+//! use fathom_sim::{Plan, Run};
 //! let text = r#"
 //! name = "doc"
 //! [vehicle]
@@ -26,8 +26,8 @@
 //! diving = { kind = "pid", tune = { crossover = 0.3 } }
 //! "#;
 //! let scene = fathom_scene::SceneSource::new("doc.toml", text).parse()?;
-//! let sc = Scenario::build(&scene)?;
-//! let mut run = Run::new(&sc, 0)?;
+//! let plan = Plan::resolve(&scene)?;
+//! let mut run = Run::new(&plan, 0)?;
 //! while !run.is_done() {
 //!     run.step(&mut [])?;
 //! }
@@ -40,20 +40,21 @@
 pub mod contact;
 pub mod environment;
 mod error;
+mod geometry;
 pub mod guidance;
 pub mod hull;
 pub mod metrics;
+pub mod plan;
 pub mod recorder;
 pub mod runner;
-pub mod scenario;
 pub mod sweep;
 pub mod world;
 
 pub use error::SimError;
 pub use metrics::{PlaneMetrics, RunMetrics};
+pub use plan::{Clock, Plan};
 pub use recorder::{
     Columns, CsvRecorder, MemoryRecorder, PlaneSample, RecordError, Recorder, RunInfo, Sample,
     SignalRecorder, VehicleSample,
 };
-pub use runner::{Run, RunOutcome, SetOutcome, run, run_info, run_paced};
-pub use scenario::Scenario;
+pub use runner::{Run, RunOutcome, SetOutcome, begin, run, run_info, run_paced};

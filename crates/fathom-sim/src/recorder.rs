@@ -148,6 +148,12 @@ pub enum RecordError {
 pub trait Recorder {
     /// Before the first sample.
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError>;
+    /// Whether this recorder draws the run: only then does its [`RunInfo`] carry the hull
+    /// mesh and the world's geometry (they take milliseconds to build). `true` unless the
+    /// recorder says otherwise.
+    fn draws(&self) -> bool {
+        true
+    }
     /// One sample of the run `run`.
     fn record(&mut self, run: &str, sample: &Sample) -> Result<(), RecordError>;
     /// A discrete event (a collision, the run stopping early).
@@ -326,6 +332,9 @@ pub struct SignalRecorder {
 }
 
 impl Recorder for SignalRecorder {
+    fn draws(&self) -> bool {
+        false
+    }
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
         self.columns = Columns::new(info);
         self.data = vec![Vec::new(); self.columns.names().len()];
@@ -391,6 +400,9 @@ fn fmt_value(v: f64) -> String {
 }
 
 impl<W: Write> Recorder for CsvRecorder<W> {
+    fn draws(&self) -> bool {
+        false
+    }
     fn begin(&mut self, info: &RunInfo) -> Result<(), RecordError> {
         self.columns = Columns::new(info);
         writeln!(self.out, "controller,{}", self.columns.names().join(",")).map_err(Self::io)

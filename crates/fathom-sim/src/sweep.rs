@@ -15,7 +15,7 @@ use fathom_scene::{Scene, Uncertainty, UncertaintyPattern};
 use rayon::prelude::*;
 
 use crate::metrics::{PlaneMetrics, RunMetrics};
-use crate::{Scenario, SimError};
+use crate::{Plan, SimError};
 
 /// What to sweep.
 #[derive(Debug, Clone, PartialEq)]
@@ -236,8 +236,8 @@ pub fn run_scene(base: &Scene, r: &SweepRun) -> Result<Scene, SimError> {
 /// Run one sweep run.
 pub fn run_one(base: &Scene, r: &SweepRun, stop: &AtomicBool) -> Result<Row, SimError> {
     let scene = run_scene(base, r)?;
-    let sc = Scenario::build(&scene)?;
-    let outcome = crate::run(&sc, &mut [], stop, &mut |_, _| {})?;
+    let plan = Plan::resolve(&scene)?;
+    let outcome = crate::run(&plan, &mut [], stop, &mut |_, _| {})?;
     let failure = outcome
         .failures
         .first()

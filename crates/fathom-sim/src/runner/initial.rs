@@ -6,17 +6,17 @@ use fathom_model::kinematics::EulerTrig;
 use fathom_model::linearize::Trimmable;
 use fathom_model::vehicles::VehicleVisitor;
 use fathom_model::{BuiltIn, PerPlane, Plane, StateVector};
-use fathom_scene::{InitialState, Scene};
+use fathom_scene::InitialState;
 use nalgebra::Vector3;
 
 use super::plant::{Disturbance, LinearSim, NonlinearSim, PlantSim, Stepper};
 use crate::SimError;
 use crate::environment::CurrentProcess;
-use crate::scenario::Scenario;
+use crate::plan::Plan;
 
-/// The plant of a scenario, at its initial state.
-pub(crate) fn plant(sc: &Scenario) -> Result<Box<dyn PlantSim>, SimError> {
-    let scene = &sc.scene;
+/// The plant of a plan, at its initial state.
+pub(crate) fn plant(plan: &Plan) -> Result<Box<dyn PlantSim>, SimError> {
+    let scene = &plan.scene;
     let stepper = Stepper::new(&scene.simulation)?;
     let disturbance = Disturbance(
         scene
@@ -24,7 +24,7 @@ pub(crate) fn plant(sc: &Scenario) -> Result<Box<dyn PlantSim>, SimError> {
             .disturbance
             .map(|d| (d.amplitude, d.omega)),
     );
-    if let Some(truth) = sc.truth {
+    if let Some(truth) = plan.truth {
         let plane = scene.plant.plane.unwrap_or(Plane::Diving);
         return Ok(Box::new(LinearSim {
             plane,
@@ -35,14 +35,14 @@ pub(crate) fn plant(sc: &Scenario) -> Result<Box<dyn PlantSim>, SimError> {
             fin_override: None,
         }));
     }
-    struct Nonlinear<'a>(&'a Scenario, Stepper, Disturbance);
+    struct Nonlinear<'a>(&'a Plan, Stepper, Disturbance);
     impl VehicleVisitor for Nonlinear<'_> {
         type Output = Box<dyn PlantSim>;
         fn visit<V: BuiltIn>(self, v: &V) -> Self::Output {
             nonlinear(self.0, v.clone(), self.1, self.2)
         }
     }
-    Ok(sc.vehicle.visit(Nonlinear(sc, stepper, disturbance)))
+    Ok(plan.vehicle.visit(Nonlinear(plan, stepper, disturbance)))
 }
 
 /// The plane state `[v r psi]` or `[q theta z]` from the scene's initial values.
@@ -62,14 +62,14 @@ fn linear_initial(init: &InitialState, plane: Plane) -> Vector3<f64> {
 }
 
 fn nonlinear<V: BuiltIn>(
-    sc: &Scenario,
+    plan: &Plan,
     vehicle: V,
     stepper: Stepper,
     disturbance: Disturbance,
 ) -> Box<dyn PlantSim> {
-    let (x, u) = initial_state(&vehicle, &sc.scene, sc.n_trim_rpm);
-    let currents = CurrentProcess::new(sc.scene.environment.current);
-    let x = moving_with_current(x, &sc.scene.vehicle.initial, &currents);
+    let (x, u) = initial_state(&vehicle, plan);
+    let currents = CurrentProcess::new(plan.scene.environment.current);
+    let x = moving_with_current(x, &plan.scene.vehicle.initial, &currents);
     // M is positive definite for every vehicle the registry builds (its own checks).
     let m_inv = vehicle
         .mass_matrix()
@@ -91,17 +91,13 @@ fn nonlinear<V: BuiltIn>(
 
 /// The operating point at the initial speed and depth, the propeller at the plant's
 /// command, then every initial value the scene sets, by state name.
-fn initial_state<V: Trimmable>(
-    vehicle: &V,
-    scene: &Scene,
-    n_trim_rpm: f64,
-) -> (V::State, V::Command) {
-    let init = &scene.vehicle.initial;
-    let n = scene.plant.propeller_rpm.unwrap_or(n_trim_rpm);
+fn initial_state<V: Trimmable>(vehicle: &V, plan: &Plan) -> (V::State, V::Command) {
+    let init = &plan.scene.vehicle.initial;
+    let n = plan.scene.plant.propeller_rpm.unwrap_or(plan.n_trim_rpm);
     let (mut x, mut u) = vehicle.operating_point(
-        init.u.unwrap_or(scene.plant.speed),
+        init.u.unwrap_or(plan.speed),
         init.z.unwrap_or(0.0),
-        n_trim_rpm,
+        plan.n_trim_rpm,
     );
     vehicle.set_propeller(&mut x, &mut u, n);
     if let Some(n0) = init.n_rpm {

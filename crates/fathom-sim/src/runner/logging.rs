@@ -1,12 +1,12 @@
-//! What recorders are told about a scenario before its first sample.
+//! What recorders are told about a plan before its first sample.
 
 use fathom_model::Plane;
 use fathom_scene::{PlantKind, Reference, Scene};
 
 use crate::SimError;
 use crate::hull::HullParts;
+use crate::plan::Plan;
 use crate::recorder::RunInfo;
-use crate::scenario::Scenario;
 use crate::world::World;
 
 /// Whether any controller set controls `plane`.
@@ -34,15 +34,15 @@ fn reference_path(scene: &Scene) -> Vec<[f64; 3]> {
 /// The run's description. `drawn`: recorders will draw it, so the hull mesh and the
 /// world's geometry are built (the convex hull takes milliseconds, which a sweep of many
 /// runs without recorders does not pay).
-pub(crate) fn run_info(sc: &Scenario, drawn: bool) -> Result<RunInfo, SimError> {
-    let scene = &sc.scene;
+pub(crate) fn run_info(plan: &Plan, drawn: bool) -> Result<RunInfo, SimError> {
+    let scene = &plan.scene;
     let linear = scene.plant.kind == PlantKind::Linear;
     let (hull, world) = if drawn && !linear {
-        let (v, t) = sc.hull.trimesh();
+        let (v, t) = plan.hull.trimesh();
         let hull = (v.iter().map(|p| [p.x, p.y, p.z]).collect(), t);
         // Built here for its geometry; each run builds its own (contact and sensor state).
         let world = match &scene.world {
-            Some(w) => Some(World::new(w, sc.hull.parts())?.geometry().clone()),
+            Some(w) => Some(World::new(w, plan.hull.parts())?.geometry().clone()),
             None => None,
         };
         (hull, world)
@@ -51,14 +51,14 @@ pub(crate) fn run_info(sc: &Scenario, drawn: bool) -> Result<RunInfo, SimError> 
     };
     Ok(RunInfo {
         scene: scene.name.clone(),
-        vehicle: sc.vehicle.name(),
+        vehicle: plan.vehicle.name(),
         actuators: if linear {
             &[]
         } else {
-            sc.vehicle.actuator_names()
+            plan.vehicle.actuator_names()
         },
-        inputs: sc.vehicle.input_names(),
-        input_unit: sc.vehicle.input_unit(),
+        inputs: plan.vehicle.input_names(),
+        input_unit: plan.vehicle.input_unit(),
         hull,
         world,
         reference_path: reference_path(scene),
@@ -72,7 +72,7 @@ pub(crate) fn run_info(sc: &Scenario, drawn: bool) -> Result<RunInfo, SimError> 
                 .as_ref()
                 .is_some_and(|w| w.on_collision == fathom_scene::CollisionAction::Respond),
         contact_scale: {
-            let mp = sc.vehicle.mass_properties();
+            let mp = plan.vehicle.mass_properties();
             1.0 / (mp.mass * mp.g)
         },
     })

@@ -1,7 +1,7 @@
 //! The closed-loop runner.
 //!
-//! A [`Run`] is one controller set of a [`Scenario`], stepped one integration step at a
-//! time; [`run`] steps every set of a scenario to its end and streams the samples to the
+//! A [`Run`] is one controller set of a [`Plan`], stepped one integration step at a
+//! time; [`run`] steps every set of a plan to its end and streams the samples to the
 //! recorders. Between steps a caller (an example, the Python package, a learning agent) can
 //! read the time, the plant state and every plane's signals, and override a command for the
 //! next step.
@@ -15,7 +15,6 @@
 //!    step's start time, as MSS-style RK4 loops do), its state checked, and the world moved
 //!    to the new pose (contacts, then the sensors).
 
-mod controllers;
 mod initial;
 mod logging;
 mod plane_loop;
@@ -31,13 +30,13 @@ use nalgebra::Vector3;
 use crate::SimError;
 use crate::hull::HullParts;
 use crate::metrics::{CrossTrackAccumulator, RunMetrics};
+use crate::plan::{Clock, Plan};
 use crate::recorder::{PlaneSample, Recorder, Sample};
-use crate::scenario::Scenario;
 use crate::world::{Contact, World};
 use plane_loop::{PlaneLoop, Surroundings};
 use plant::PlantSim;
 
-/// What a run of a scenario gives: per controller set its metrics, and the failures.
+/// What a run of a plan gives: per controller set its metrics, and the failures.
 #[derive(Debug)]
 pub struct RunOutcome {
     /// Metrics per controller set (also for a run that stopped early: up to that time).
@@ -49,14 +48,14 @@ pub struct RunOutcome {
 }
 
 impl RunOutcome {
-    /// The metrics document of a run of `sc` (what `fathom run --metrics` writes and the
+    /// The metrics document of a run of `plan` (what `fathom run --metrics` writes and the
     /// Python package's `Result.metrics` is): the scene's name, whether every set ran to
     /// its end, the perturbation factors applied, and each set's metrics.
-    pub fn document(&self, sc: &Scenario) -> serde_json::Value {
+    pub fn document(&self, plan: &Plan) -> serde_json::Value {
         serde_json::json!({
-            "scene": sc.scene.name,
+            "scene": plan.scene.name,
             "complete": self.failures.is_empty(),
-            "perturbation": sc.perturbation,
+            "perturbation": plan.perturbation,
             "runs": self.metrics,
         })
     }
@@ -73,46 +72,17 @@ pub struct SetOutcome {
     pub steps: u64,
 }
 
-/// The step, control and logging rates of a scene, in steps.
-#[derive(Debug, Clone, Copy)]
-struct Clock {
-    /// Integration step (s).
-    h: f64,
-    /// Steps per control period.
-    every_control: u64,
-    /// Steps per logging interval.
-    every_log: u64,
-    /// Steps of the whole run.
-    n_steps: u64,
-}
-
-impl Clock {
-    fn new(sc: &Scenario) -> Self {
-        let sim = &sc.scene.simulation;
-        let h = sim.step;
-        Self {
-            h,
-            every_control: ((sim.control_period() / h).round() as u64).max(1),
-            every_log: ((1.0 / (sc.scene.output.log_rate * h)).round() as u64).max(1),
-            n_steps: (sim.duration / h).round() as u64,
-        }
-    }
-    fn t(&self, k: u64) -> f64 {
-        k as f64 * self.h
-    }
-}
-
 /// The world of a run at the vehicle's initial pose, responding to contacts when the
 /// scene says so (a stiffness too high for the step is an error at its key).
-fn world_of(sc: &Scenario, plant: &dyn PlantSim) -> Result<Option<World>, SimError> {
-    let (Some(w), Some(v)) = (&sc.scene.world, plant.vehicle()) else {
+fn world_of(plan: &Plan, plant: &dyn PlantSim) -> Result<Option<World>, SimError> {
+    let (Some(w), Some(v)) = (&plan.scene.world, plant.vehicle()) else {
         return Ok(None);
     };
-    let mut world = World::new(w, sc.hull.parts())?;
+    let mut world = World::new(w, plan.hull.parts())?;
     if w.on_collision == fathom_scene::CollisionAction::Respond {
-        let mp = sc.vehicle.mass_properties();
-        let h = sc.scene.simulation.step;
-        world.respond(sc.hull.contact_points(), mp.mass, mp.g, h)?;
+        let mp = plan.vehicle.mass_properties();
+        let h = plan.scene.simulation.step;
+        world.respond(plan.hull.contact_points(), mp.mass, mp.g, h)?;
     }
     world.set_pose(&v.eta);
     if let Some(r) = world.response_mut() {
@@ -122,39 +92,16 @@ fn world_of(sc: &Scenario, plant: &dyn PlantSim) -> Result<Option<World>, SimErr
     Ok(Some(world))
 }
 
-/// Design every controller of the scenario once, and check its contact laws, so that a
-/// design or a law that cannot be made is an error of the scenario (naming its key), not of
-/// a run.
-pub(crate) fn check_designs(sc: &Scenario) -> Result<(), SimError> {
-    if let Some(w) = &sc.scene.world
-        && w.on_collision == fathom_scene::CollisionAction::Respond
-    {
-        let mp = sc.vehicle.mass_properties();
-        let points = sc.hull.contact_points().len();
-        crate::world::check_contact(w, points, mp.mass, mp.g, sc.scene.simulation.step)?;
-    }
-    let period = sc.scene.simulation.control_period();
-    for (ci, set) in sc.scene.controllers.iter().enumerate() {
-        for plane in Plane::ALL {
-            if let Some(spec) = set.plane(plane) {
-                let key = format!("controller[{ci}].{plane}");
-                controllers::build(&key, spec, &sc.nominal[plane], period)?;
-            }
-        }
-    }
-    Ok(())
-}
-
-/// One controller set of a scenario, stepped from outside.
+/// One controller set of a plan, stepped from outside.
 ///
 /// ```
-/// # use fathom_sim::{Run, Scenario};
+/// # use fathom_sim::{Run, Plan};
 /// # let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/demo.toml")).unwrap();
 /// # let scene = fathom_scene::SceneSource::new("demo.toml", text).parse().unwrap();
-/// let sc = Scenario::build(&scene)?;
-/// let mut run = Run::new(&sc, 0)?;
+/// let plan = Plan::resolve(&scene)?;
+/// let mut run = Run::new(&plan, 0)?;
 /// while run.t() < 5.0 {
-///     run.set_plane_command(fathom_model::Plane::Steering, 0.1); // hard over to port
+///     run.set_plane_command(fathom_model::Plane::Steering, 0.1)?; // hard over to port
 ///     run.step(&mut [])?;
 /// }
 /// // The rudder turned the vehicle to port (psi decreases, MSS sign convention).
@@ -180,15 +127,15 @@ pub struct Run {
 
 impl Run {
     /// The run of controller set `set` (index into the scene's `[[controller]]`), at t = 0.
-    pub fn new(sc: &Scenario, set: usize) -> Result<Self, SimError> {
-        let spec = &sc.scene.controllers[set];
-        let plant = initial::plant(sc)?;
-        let world = world_of(sc, plant.as_ref())?;
+    pub fn new(plan: &Plan, set: usize) -> Result<Self, SimError> {
+        let spec = &plan.scene.controllers[set];
+        let plant = initial::plant(plan)?;
+        let world = world_of(plan, plant.as_ref())?;
         let mut loops = Vec::new();
         for plane in Plane::ALL {
             if let Some(c) = spec.plane(plane) {
                 let x0 = plant.plane_state(plane);
-                loops.push(PlaneLoop::new(sc, set, plane, c, x0, world.as_ref())?);
+                loops.push(PlaneLoop::new(plan, set, plane, c, x0, world.as_ref())?);
             }
         }
         Ok(Self {
@@ -196,16 +143,15 @@ impl Run {
             plant,
             loops,
             world,
-            clock: Clock::new(sc),
+            clock: plan.clock,
             k: 0,
             collisions: Vec::new(),
             cross_track: CrossTrackAccumulator::default(),
             failure: None,
             done: false,
-            schedules: sc.schedules[set].clone(),
+            schedules: plan.schedules[set].clone(),
             station: spec.station.as_ref().map(|st| {
-                let sim = &sc.scene.simulation;
-                station::StationLoop::new(st, sim.control_period(), sc.scene.output.settle)
+                station::StationLoop::new(st, plan.clock.control_period, plan.scene.output.settle)
             }),
         })
     }
@@ -262,39 +208,80 @@ impl Run {
         self.plant.vehicle()
     }
 
-    /// Command the fin of a controlled `plane` to `delta` (rad) for the next step instead
-    /// of its controller. The fin limits still apply; at a control instant the controller
-    /// is told the applied value (so its integrators and estimates follow it).
-    /// Returns `false` when the run has no controller on that plane.
-    pub fn set_plane_command(&mut self, plane: Plane, delta: f64) -> bool {
+    /// Command the input of a controlled `plane` to `value` (its unit: rad for a fin) for
+    /// the next step instead of its controller. The input limits still apply; at a control
+    /// instant the controller is told the applied value (so its integrators and estimates
+    /// follow it). `Err` when the run has no controller on that plane.
+    pub fn set_plane_command(&mut self, plane: Plane, value: f64) -> Result<(), SimError> {
         match self.loops.iter_mut().find(|l| l.plane == plane) {
             Some(l) => {
-                l.command_override = Some(delta);
-                true
+                l.command_override = Some(value);
+                Ok(())
             }
-            None => false,
+            None => Err(SimError::NoChannel {
+                name: plane.name().to_owned(),
+                available: self.channel_names(),
+            }),
         }
+    }
+
+    /// The magnitude limit of a controlled plane's input (its unit), as the plan resolved
+    /// it (`input_max`, or the vehicle's default); `None` for a plane without a controller.
+    pub fn input_limit(&self, plane: Plane) -> Option<f64> {
+        self.loops
+            .iter()
+            .find(|l| l.plane == plane)
+            .map(PlaneLoop::input_limit)
+    }
+
+    /// What can be driven, for an error: the controlled planes, then the command channels.
+    fn channel_names(&self) -> String {
+        let planes = self.loops.iter().map(|l| l.plane.name());
+        let commands = self.command_names().iter().copied();
+        planes.chain(commands).collect::<Vec<_>>().join(", ")
     }
 
     /// Hold `value` on the plant's command channel `name` (one of
     /// [`Run::command_names`], in its unit) over the next step, over whatever the planes
-    /// and the scene set. Returns `false` for an unknown channel.
-    pub fn set_command(&mut self, name: &str, value: f64) -> bool {
+    /// and the scene set. `Err` for an unknown channel.
+    pub fn set_command(&mut self, name: &str, value: f64) -> Result<(), SimError> {
         match self.command_names().iter().position(|n| *n == name) {
             Some(i) => {
                 self.plant.override_command(i, value);
-                true
+                Ok(())
             }
-            None => false,
+            None => Err(SimError::NoChannel {
+                name: name.to_owned(),
+                available: self.channel_names(),
+            }),
         }
     }
 
-    /// Stop the run here (Ctrl-C): it ends as interrupted at the current time.
-    pub fn interrupt(&mut self) {
-        if !self.done {
-            self.failure = Some(SimError::Interrupted { t_secs: self.t() });
-            self.done = true;
+    /// Stop the run here (Ctrl-C): it ends as interrupted at the current time, and the
+    /// recorders are told so.
+    pub fn interrupt(&mut self, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
+        if self.done {
+            return Ok(());
         }
+        let failure = SimError::Interrupted { t_secs: self.t() };
+        self.end(failure, recorders)
+    }
+
+    /// The run ends early with `failure`: the recorders get its event, once, at the time
+    /// it happened (what every caller of a run records alike).
+    fn end(
+        &mut self,
+        failure: SimError,
+        recorders: &mut [&mut dyn Recorder],
+    ) -> Result<(), SimError> {
+        let message = failure.to_string();
+        self.failure = Some(failure);
+        self.done = true;
+        let t = self.t();
+        for r in recorders.iter_mut() {
+            r.event(&self.name, t, &message)?;
+        }
+        Ok(())
     }
 
     /// One integration step (see the module docs); samples and events go to `recorders`.
@@ -317,7 +304,10 @@ impl Run {
         if self.k.is_multiple_of(self.clock.every_log) || self.k == self.clock.n_steps {
             self.log(t, recorders)?;
         }
-        if self.failure.is_some() || self.k == self.clock.n_steps {
+        if let Some(failure) = self.failure.take() {
+            return self.end(failure, recorders);
+        }
+        if self.k == self.clock.n_steps {
             self.done = true;
             return Ok(());
         }
@@ -444,9 +434,8 @@ impl Run {
         if !ranges {
             sample.ranges.clear();
         }
-        self.failure = Some(failure);
-        self.done = true;
-        self.record(&sample, recorders)
+        self.record(&sample, recorders)?;
+        self.end(failure, recorders)
     }
 
     /// The plant over `[t, t + h)`, the state check, and the world at the new pose.
@@ -468,13 +457,12 @@ impl Run {
             None => self.plant.step(t, h, fins),
         };
         if let Err(e) = stepped {
-            self.failure = Some(SimError::Model {
+            let failure = SimError::Model {
                 run: self.name.clone(),
                 t_secs: t,
                 source: e,
-            });
-            self.done = true;
-            return Ok(());
+            };
+            return self.end(failure, recorders);
         }
         self.k += 1;
         let t = self.t();
@@ -528,54 +516,62 @@ impl Run {
     }
 }
 
-/// What recorders are told before a scenario's first sample ([`Recorder::begin`]); a
-/// caller stepping [`Run`]s itself gives it to its recorders. `drawn`: a recorder will draw
-/// the run (the hull mesh and the world's geometry are built).
-pub fn run_info(sc: &Scenario, drawn: bool) -> Result<crate::RunInfo, SimError> {
-    logging::run_info(sc, drawn)
+/// What recorders are told before a plan's first sample ([`Recorder::begin`]).
+/// `drawn`: a recorder will draw the run (the hull mesh and the world's geometry are built).
+pub fn run_info(plan: &Plan, drawn: bool) -> Result<crate::RunInfo, SimError> {
+    logging::run_info(plan, drawn)
 }
 
-/// Run every controller set of the scenario, streaming samples to the recorders.
+/// Tell `recorders` what the plan's runs will record ([`Recorder::begin`]; drawn when one
+/// of them [`Recorder::draws`]), before the first [`Run`] steps: what [`run`] does first,
+/// and a caller stepping runs itself too.
+pub fn begin(plan: &Plan, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
+    let drawn = recorders.iter().any(|r| r.draws());
+    let info = logging::run_info(plan, drawn)?;
+    for r in recorders.iter_mut() {
+        r.begin(&info)?;
+    }
+    Ok(())
+}
+
+/// Run every controller set of the plan, streaming samples to the recorders.
 ///
 /// A run that diverges stops there (its samples up to that time are kept, and an event
 /// says why); the other runs go on. `stop` is polled every 1000 steps (Ctrl-C).
 pub fn run(
-    sc: &Scenario,
+    plan: &Plan,
     recorders: &mut [&mut dyn Recorder],
     stop: &AtomicBool,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunOutcome, SimError> {
-    run_paced(sc, recorders, stop, progress, &mut |_, _| {})
+    run_paced(plan, recorders, stop, progress, &mut |_, _| {})
 }
 
 /// As [`run`], and `each_step(set, t)` is called after every step of controller set `set`
 /// with its simulated time `t` (s): a live run paces itself to the wall clock with it.
 pub fn run_paced(
-    sc: &Scenario,
+    plan: &Plan,
     recorders: &mut [&mut dyn Recorder],
     stop: &AtomicBool,
     progress: &mut dyn FnMut(u64, u64),
     each_step: &mut dyn FnMut(usize, f64),
 ) -> Result<RunOutcome, SimError> {
-    let info = logging::run_info(sc, !recorders.is_empty())?;
-    for r in recorders.iter_mut() {
-        r.begin(&info)?;
-    }
-    let clock = Clock::new(sc);
-    let total = clock.n_steps * sc.scene.controllers.len() as u64;
+    begin(plan, recorders)?;
+    let clock = plan.clock;
+    let total = clock.n_steps * plan.scene.controllers.len() as u64;
     let mut outcome = RunOutcome {
         metrics: Vec::new(),
         failures: Vec::new(),
         steps: 0,
     };
-    for ci in 0..sc.scene.controllers.len() {
+    for ci in 0..plan.scene.controllers.len() {
         let offset = ci as u64 * clock.n_steps;
-        let mut run = Run::new(sc, ci)?;
+        let mut run = Run::new(plan, ci)?;
         while !run.is_done() {
             if run.step_index().is_multiple_of(1000) {
                 progress(offset + run.step_index(), total);
                 if stop.load(Ordering::Relaxed) {
-                    run.interrupt();
+                    run.interrupt(recorders)?;
                     break;
                 }
             }
@@ -583,7 +579,6 @@ pub fn run_paced(
             each_step(ci, run.t());
         }
         progress(offset + run.step_index(), total);
-        let name = run.name().to_owned();
         let SetOutcome {
             metrics,
             failure,
@@ -592,9 +587,6 @@ pub fn run_paced(
         outcome.steps += steps;
         outcome.metrics.push(metrics);
         if let Some(f) = failure {
-            for r in recorders.iter_mut() {
-                r.event(&name, clock.t(steps), &f.to_string())?;
-            }
             let interrupted = matches!(f, SimError::Interrupted { .. });
             outcome.failures.push(f);
             if interrupted {

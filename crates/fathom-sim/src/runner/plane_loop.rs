@@ -12,8 +12,8 @@ use nalgebra::{RowVector3, Vector3};
 use crate::SimError;
 use crate::guidance::{Los, altitude_depth};
 use crate::metrics::{CrossTrackAccumulator, PlaneAccumulator};
+use crate::plan::Plan;
 use crate::recorder::{PlaneSample, VehicleSample};
-use crate::scenario::Scenario;
 use crate::world::World;
 
 /// Default prefilter bandwidths (rad/s): steering 0.5, diving 0.25 (docs/PAPER.md).
@@ -34,12 +34,12 @@ impl Guidance {
     fn new(
         reference: Option<&Reference>,
         key: &str,
-        sc: &Scenario,
+        plan: &Plan,
         world: Option<&World>,
     ) -> Result<Self, SimError> {
         Ok(match reference {
             Some(Reference::Waypoints(r)) => {
-                let lookahead = r.lookahead.unwrap_or(2.0 * sc.hull.length());
+                let lookahead = r.lookahead.unwrap_or(2.0 * plan.hull.length());
                 let acceptance = r.acceptance.unwrap_or(lookahead);
                 Guidance::Los(Los::new(r.waypoints.clone(), lookahead, acceptance))
             }
@@ -114,22 +114,24 @@ pub(crate) struct PlaneLoop {
 impl PlaneLoop {
     /// The loop of `plane` under `spec`, starting from the plane state `x0`.
     pub fn new(
-        sc: &Scenario,
+        plan: &Plan,
         ci: usize,
         plane: Plane,
         spec: &ControllerSpec,
         x0: Vector3<f64>,
         world: Option<&World>,
     ) -> Result<Self, SimError> {
-        let scene = &sc.scene;
-        let period = scene.simulation.control_period();
-        let key = format!("controller[{ci}].{plane}");
-        let (ctrl, surface) = super::controllers::build(&key, spec, &sc.nominal[plane], period)?;
-        let nominal = sc.has_nominal.then_some(sc.nominal[plane]);
+        let scene = &plan.scene;
+        let period = plan.clock.control_period;
+        let design = plan.designs[ci][plane].as_ref().ok_or_else(|| {
+            crate::plan::scene_err(&format!("controller[{ci}].{plane}"), "no controller")
+        })?;
+        let (ctrl, surface) = (design.controller(), design.surface);
+        let nominal = plan.has_nominal.then_some(plan.nominal[plane]);
         let reference = scene.reference.plane(plane);
         let omega = reference.and_then(Reference::prefilter_omega);
         let stepwise = reference.is_none_or(Reference::is_stepwise);
-        let guidance = Guidance::new(reference, &format!("reference.{plane}"), sc, world)?;
+        let guidance = Guidance::new(reference, &format!("reference.{plane}"), plan, world)?;
         let spec_pf = scene.reference.prefilter;
         let y0 = match (spec_pf.start, &guidance) {
             (PrefilterStart::Reference, Guidance::Time(Some(r))) => r.at(0.0),
@@ -137,17 +139,17 @@ impl PlaneLoop {
         };
         let prefilter = match plane {
             Plane::Steering => Prefilter::Steering(
-                SteeringPrefilter::new(omega.unwrap_or(OMEGA_STEERING), y0, sc.nominal[plane])
+                SteeringPrefilter::new(omega.unwrap_or(OMEGA_STEERING), y0, plan.nominal[plane])
                     .with_sway(spec_pf.sway),
             ),
             Plane::Diving => Prefilter::Diving(DivingPrefilter::new(
                 omega.unwrap_or(OMEGA_DIVING),
                 y0,
-                scene.plant.speed,
+                plan.speed,
             )),
         };
         let limits = FinLimits {
-            max: spec.fin_max_or(sc.input_limit[plane]),
+            max: spec.fin_max_or(plan.input_limit[plane]),
             rate: spec
                 .fins()
                 .fin_rate_deg
@@ -188,6 +190,11 @@ impl PlaneLoop {
         let wanted = self.command_override.take().unwrap_or(self.u_cmd);
         self.u = self.limits.apply(wanted, self.u, self.period);
         self.ctrl.applied(&m, self.u);
+    }
+
+    /// The input's magnitude limit (its unit).
+    pub fn input_limit(&self) -> f64 {
+        self.limits.max
     }
 
     /// Between control instants: an override is held, within the fin's magnitude limit.

@@ -9,7 +9,7 @@ use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use fathom_scene::SceneSource;
-use fathom_sim::{Scenario, SimError};
+use fathom_sim::{Plan, SimError};
 use proptest::prelude::*;
 
 use crate::repo;
@@ -174,7 +174,7 @@ fn check(path: &std::path::Path, text: &str) -> Result<(), String> {
         if scene.simulation.step > scene.simulation.duration {
             return Ok(());
         }
-        let sc = match Scenario::build(&scene) {
+        let sc = match Plan::resolve(&scene) {
             Ok(sc) => sc,
             Err(SimError::Scene { key, message }) => {
                 let e = source.error_at(&key, message);

@@ -7,12 +7,12 @@
 use fathom_model::AnyVehicle;
 use fathom_model::BuiltIn;
 use fathom_sim::contact::ContactSample;
-use fathom_sim::{Run, Scenario, SimError};
+use fathom_sim::{Plan, Run, SimError};
 
 /// The BlueROV2 from `z0` at surge `u0`, no thrust, in water of density `rho`, for
 /// `duration` s at the step `h`, with `world` (TOML of the `[world]` table's content).
-fn rov(rho: f64, z0: f64, u0: f64, duration: f64, h: f64, world: &str) -> Scenario {
-    Scenario::build(&rov_scene(rho, z0, u0, duration, h, world)).unwrap_or_else(|e| panic!("{e}"))
+fn rov(rho: f64, z0: f64, u0: f64, duration: f64, h: f64, world: &str) -> Plan {
+    Plan::resolve(&rov_scene(rho, z0, u0, duration, h, world)).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The scene of [`rov`], parsed.
@@ -64,7 +64,7 @@ struct Trace {
     failure: Option<String>,
 }
 
-fn trace(sc: &Scenario, mut each: impl FnMut(&mut Run)) -> Trace {
+fn trace(sc: &Plan, mut each: impl FnMut(&mut Run)) -> Trace {
     let mut run = Run::new(sc, 0).expect("run");
     let mut tr = Trace {
         t: Vec::new(),
@@ -95,7 +95,7 @@ fn chain(e: &SimError) -> String {
 }
 
 /// Net weight W - B (N) and the stiffness per contact point (N/m) of the default law.
-fn weight_and_stiffness(sc: &Scenario) -> (f64, f64) {
+fn weight_and_stiffness(sc: &Plan) -> (f64, f64) {
     let mp = sc.vehicle.mass_properties();
     (mp.mass * mp.g - mp.buoyancy, mp.mass * mp.g / 0.01)
 }
@@ -260,7 +260,8 @@ fn slides_with_coulomb_friction(seabed: &str) {
     let commands = v.commands_for_wrench(&tau).expect("an allocation");
     let tr = trace(&sc, |run| {
         for (i, c) in commands.iter().enumerate() {
-            run.set_command(&format!("c_{}", i + 1), *c);
+            run.set_command(&format!("c_{}", i + 1), *c)
+                .expect("a thruster channel");
         }
     });
     let mut checked = 0;
@@ -281,7 +282,7 @@ fn slides_with_coulomb_friction(seabed: &str) {
 
 /// Kinetic energy with added mass, 1/2 nu^T M nu, plus the potential of weight and
 /// buoyancy: -W z_g + B z_b in NED (z down), the CB 1 cm above the CG (the vehicle file).
-fn energy(sc: &Scenario, x: &[f64]) -> f64 {
+fn energy(sc: &Plan, x: &[f64]) -> f64 {
     let AnyVehicle::File(v) = &sc.vehicle else {
         panic!("a file vehicle");
     };
@@ -375,7 +376,7 @@ fn a_stiffness_too_high_for_the_step_names_the_largest() {
     // The 13.5 kg BlueROV2 at 0.01 s: 1e6 N/m per point is resolved by substeps, 1e9 is not.
     let stiff = |k: f64| {
         let world = format!("contact = {{ stiffness = {k:e} }}\nseabed = {{ depth = 30.0 }}");
-        Scenario::build(&rov_scene(1000.0, 3.0, 0.0, 1.0, 0.01, &world))
+        Plan::resolve(&rov_scene(1000.0, 3.0, 0.0, 1.0, 0.01, &world))
     };
     assert!(stiff(1e6).is_ok());
     let Err(SimError::Scene { key, message }) = stiff(1e9) else {

@@ -19,7 +19,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
 use fathom_scene::{Scene, SceneSource};
-use fathom_sim::{MemoryRecorder, Recorder, RunOutcome, Scenario};
+use fathom_sim::{MemoryRecorder, Plan, Recorder, RunOutcome};
 
 pub fn repo() -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
@@ -40,7 +40,7 @@ pub fn scene_text(text: &str) -> Scene {
 }
 
 pub fn run(scene: &Scene) -> (RunOutcome, MemoryRecorder) {
-    let sc = Scenario::build(scene).expect("scenario");
+    let sc = Plan::resolve(scene).expect("plan");
     let mut mem = MemoryRecorder::default();
     let outcome = {
         let mut recs: Vec<&mut dyn Recorder> = vec![&mut mem];

@@ -141,8 +141,8 @@ fn a_diverging_run_stops_with_its_time_and_state_and_keeps_its_samples() {
 #[test]
 fn a_speed_the_vehicle_cannot_trim_at_names_the_key() {
     let text = UNSTABLE.replace("speed = 1.2", "speed = 2.5");
-    let err = fathom_sim::Scenario::build(&scene_text(&text))
-        .expect_err("2.5 m/s is beyond the propeller");
+    let err =
+        fathom_sim::Plan::resolve(&scene_text(&text)).expect_err("2.5 m/s is beyond the propeller");
     match err {
         SimError::Scene { key, message } => {
             assert_eq!(key, "plant.speed");
@@ -170,7 +170,7 @@ fn a_scene_picks_its_physics_and_the_linear_model_defaults_to_what_the_vehicle_h
         z(&corrected)
     );
     scene.vehicle.physics = Physics::Only(vec!["no_such_fix".into()]);
-    let err = fathom_sim::Scenario::build(&scene).expect_err("unknown correction");
+    let err = fathom_sim::Plan::resolve(&scene).expect_err("unknown correction");
     assert!(
         err.to_string().contains("no correction `no_such_fix`"),
         "{err}"

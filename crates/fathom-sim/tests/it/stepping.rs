@@ -3,7 +3,7 @@
 //! the trajectory, and a vehicle command channel (the propeller) can be driven too.
 
 use fathom_model::Plane;
-use fathom_sim::{MemoryRecorder, Recorder, Run, Scenario};
+use fathom_sim::{MemoryRecorder, Plan, Recorder, Run};
 
 use crate::{run, scene_file};
 
@@ -26,10 +26,10 @@ fn bits(mem: &MemoryRecorder) -> Vec<u64> {
     v
 }
 
-fn demo(duration: f64) -> Scenario {
+fn demo(duration: f64) -> Plan {
     let mut scene = scene_file("scenes/demo.toml");
     scene.simulation.duration = duration;
-    Scenario::build(&scene).expect("scenario")
+    Plan::resolve(&scene).expect("plan")
 }
 
 #[test]
@@ -67,7 +67,9 @@ fn overriding_a_plane_command_changes_the_trajectory() {
     while !free.is_done() {
         free.step(&mut []).expect("step");
         // Rudder held at +0.2 rad: the NPS AUV II turns to port (psi decreases).
-        assert!(driven.set_plane_command(Plane::Steering, 0.2));
+        driven
+            .set_plane_command(Plane::Steering, 0.2)
+            .expect("a steering loop");
         driven.step(&mut []).expect("step");
     }
     let psi = |r: &Run| r.plane_state(Plane::Steering).expect("steering")[2];
@@ -88,10 +90,16 @@ fn a_vehicle_command_channel_can_be_driven_between_steps() {
     let sc = demo(20.0);
     let mut run = Run::new(&sc, 0).expect("run");
     assert_eq!(run.state_names()[16], "n_p_rpm");
-    assert!(!run.set_command("no_such_channel", 0.0));
+    let err = run
+        .set_command("no_such_channel", 0.0)
+        .expect_err("no such channel");
+    assert!(
+        err.to_string().contains("n_com_rpm"),
+        "the error lists the channels: {err}"
+    );
     let n0 = run.state()[16];
     while !run.is_done() {
-        assert!(run.set_command("n_com_rpm", 0.5 * n0));
+        run.set_command("n_com_rpm", 0.5 * n0).expect("a channel");
         run.step(&mut []).expect("step");
     }
     let n = run.state()[16];
@@ -147,7 +155,7 @@ fn a_scene_schedules_the_propeller_and_refuses_a_channel_a_controller_drives() {
             values: vec![0.1],
         },
     );
-    let err = Scenario::build(&scene).expect_err("the rudder is the steering controller's");
+    let err = Plan::resolve(&scene).expect_err("the rudder is the steering controller's");
     assert!(
         err.to_string()
             .contains("controller[0].schedule.delta_r_com"),
@@ -161,7 +169,7 @@ fn a_scene_schedules_the_propeller_and_refuses_a_channel_a_controller_drives() {
             values: vec![1.0],
         },
     );
-    let err = Scenario::build(&scene).expect_err("no such channel");
+    let err = Plan::resolve(&scene).expect_err("no such channel");
     assert!(
         err.to_string().contains("no command channel `n_rpm`"),
         "{err}"
@@ -177,7 +185,7 @@ fn the_tracking_error_recomputed_from_the_csv_is_the_metrics_one() {
     let mut scene = scene_file("scenes/demo.toml");
     scene.simulation.duration = 60.0;
     scene.output.settle = 0.0;
-    let sc = Scenario::build(&scene).expect("scenario");
+    let sc = Plan::resolve(&scene).expect("plan");
     assert!(
         (sc.scene.simulation.control_period() * sc.scene.output.log_rate - 1.0).abs() < 1e-12,
         "this test logs every control instant"

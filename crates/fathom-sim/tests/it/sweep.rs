@@ -82,13 +82,13 @@ fn mass_inertia_and_bg_uncertainty_are_opt_in_and_drawn_after_the_coefficients()
         bg,
     };
     scene.environment.uncertainty = Some(u(false, false, false));
-    let base = fathom_sim::Scenario::build(&scene)
-        .expect("scenario")
+    let base = fathom_sim::Plan::resolve(&scene)
+        .expect("plan")
         .perturbation;
     assert!(!base.contains_key("weight") && !base.contains_key("BG"));
     scene.environment.uncertainty = Some(u(true, true, true));
-    let all = fathom_sim::Scenario::build(&scene)
-        .expect("scenario")
+    let all = fathom_sim::Plan::resolve(&scene)
+        .expect("plan")
         .perturbation;
     for k in ["weight", "i_x", "i_y", "i_z", "BG"] {
         let f = all[k];

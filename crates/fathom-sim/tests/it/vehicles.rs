@@ -7,7 +7,7 @@
 use fathom_model::integrators::rk4_step;
 use fathom_model::vehicles::otter::{OtterCommand, OtterState};
 use fathom_model::{BuiltIn, Current, ModelError, Otter, OtterParams, Physics, Plane, Vehicle};
-use fathom_sim::{Scenario, SimError};
+use fathom_sim::{Plan, SimError};
 
 use crate::{run, scene_file, scene_text};
 
@@ -120,8 +120,62 @@ fn the_otter_heading_autopilots_track_their_turns() {
     );
 }
 
+/// An open-loop run needs no trim: the Otter on its shaft schedule, its initial speed and
+/// propeller given, runs without `[plant] speed`, sample for sample as with one (the trim
+/// only fills what the scene leaves out).
+#[test]
+fn an_open_loop_scene_needs_no_trim_speed() {
+    let without = OPEN_LOOP.replace("speed = 1.5\n", "");
+    assert_ne!(without, OPEN_LOOP);
+    let plan = Plan::resolve(&scene_text(&without)).expect("runs without a speed");
+    assert!(!plan.has_nominal, "no trim is made");
+    let (outcome, mem) = run(&scene_text(&without));
+    assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
+    let (_, with) = run(&scene_text(OPEN_LOOP));
+    let vehicle = |m: &fathom_sim::MemoryRecorder| -> Vec<_> {
+        m.samples.iter().map(|(_, s)| s.vehicle).collect()
+    };
+    assert_eq!(mem.samples.len(), with.samples.len());
+    assert!(
+        vehicle(&mem) == vehicle(&with),
+        "the same motion with and without a speed"
+    );
+    // Its propeller from the initial `n_rpm` instead of `propeller_rpm`: the same run.
+    let n_rpm = without.replace("propeller_rpm = 700.0\n", "").replace(
+        "initial = { u = 1.0 }",
+        "initial = { u = 1.0, n_rpm = 700.0 }",
+    );
+    let (_, by_state) = run(&scene_text(&n_rpm));
+    assert!(
+        vehicle(&by_state) == vehicle(&with),
+        "n_rpm stands in for propeller_rpm"
+    );
+}
+
+/// What a trim would fill is asked for at `[plant]`, saying what uses it.
+#[test]
+fn a_scene_that_uses_a_trim_is_refused_without_a_speed() {
+    let without = OPEN_LOOP.replace("speed = 1.5\n", "");
+    for (edit, uses) in [
+        (("initial = { u = 1.0 }", ""), "the initial speed `u`"),
+        (("propeller_rpm = 700.0\n", ""), "the propeller"),
+    ] {
+        let (key, message) = refused(&without.replace(edit.0, edit.1));
+        assert_eq!(key, "plant.speed");
+        assert!(message.contains(uses), "{message}");
+    }
+    let heading = std::fs::read_to_string(crate::repo().join("scenes/missions/otter_heading.toml"))
+        .expect("scene");
+    let (key, message) = refused(&heading.replace("speed = 1.5", "propeller_rpm = 800.0"));
+    assert_eq!(key, "plant.speed");
+    assert!(
+        message.contains("steering controller is designed on the linear model at the trim (pid)"),
+        "{message}"
+    );
+}
+
 fn refused(text: &str) -> (String, String) {
-    match Scenario::build(&scene_text(text)) {
+    match Plan::resolve(&scene_text(text)) {
         Err(SimError::Scene { key, message }) => (key, message),
         other => panic!("expected a scene error, got {other:?}"),
     }
@@ -282,7 +336,7 @@ fn station_keeping_needs_a_thrust_allocation() {
             "[controller.schedule]",
             "station = { position = [0.0, 0.0, 0.0], kp = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0] }\n[controller.schedule]",
         );
-    match Scenario::build(&scene_text(&text)) {
+    match Plan::resolve(&scene_text(&text)) {
         Err(SimError::Scene { key, message }) => {
             assert_eq!(key, "controller[0].station");
             assert!(message.contains("no thrust allocation"), "{message}");

@@ -1,0 +1,309 @@
+//! From a parsed scene to everything a run needs, resolved once: the vehicle (nominal
+//! parameters plus overrides and perturbation), the clock, the trim where something uses
+//! it, the linear models the controllers are designed on, every controller designed, the
+//! input limits, the schedules, and the true plant of a linear run.
+//!
+//! A [`Plan`] is read-only: every [`crate::Run`] of it starts from the same values, and
+//! [`Plan::with_initial`] and [`Plan::with_duration`] give a changed plan rather than a
+//! changed scene.
+
+mod checks;
+pub(crate) mod controllers;
+mod models;
+mod perturb;
+mod vehicle;
+
+use std::collections::BTreeMap;
+
+use fathom_control::Plant;
+use fathom_model::PerPlane;
+use fathom_model::hull::Hull;
+use fathom_model::vehicles::KindVisitor;
+pub use fathom_model::{AnyVehicle, BuiltIn};
+use fathom_scene::{InitialState, Plane, PlantKind, Scene, SimulationSpec};
+
+pub use controllers::PlaneDesign;
+pub use models::plant_of;
+pub use perturb::perturb_plant;
+pub use vehicle::vehicle_of;
+
+use crate::SimError;
+
+/// A scene resolved for running.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// The scene it was resolved from.
+    pub scene: Scene,
+    /// The simulated vehicle (perturbed, for a nonlinear plant with uncertainty).
+    pub vehicle: AnyVehicle,
+    /// The step, control and logging rates.
+    pub clock: Clock,
+    /// The operating speed (m/s): `[plant] speed`, or without it the initial `u`.
+    pub speed: f64,
+    /// The propeller speed of the operating point (rpm): the trim's, or without a trim the
+    /// plant's `propeller_rpm` (else the initial `n_rpm`).
+    pub n_trim_rpm: f64,
+    /// The nominal plane models (controllers are designed on them).
+    pub nominal: PerPlane<Plant>,
+    /// `false` when no trim was made (a scene that needs none, or open-loop controllers on
+    /// a vehicle that cannot trim at `speed`): no nominal models, so no lumped uncertainty
+    /// (NaN).
+    pub has_nominal: bool,
+    /// The true plant of a linear run (the nominal model with the uncertainty applied).
+    pub truth: Option<Plant>,
+    /// The perturbation factors applied, by parameter name (for the report).
+    pub perturbation: BTreeMap<String, f64>,
+    /// The hull outline (of the nominal vehicle's dimensions).
+    pub hull: Hull,
+    /// Per controller set, its open-loop schedules as (command channel index, schedule).
+    pub schedules: Vec<Vec<(usize, fathom_scene::Schedule)>>,
+    /// Per controller set, each plane's controller as designed on the nominal model.
+    pub designs: Vec<PerPlane<Option<PlaneDesign>>>,
+    /// The plane input limit a controller without `input_max` gets: the seed paper's
+    /// 0.5 rad for fins, the vehicle's own limit for other inputs (the Otter's `n_max`).
+    pub input_limit: PerPlane<f64>,
+}
+
+/// The step, control and logging rates of a plan, in steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clock {
+    /// Integration step (s).
+    pub h: f64,
+    /// Control period (s).
+    pub control_period: f64,
+    /// Steps per control period.
+    pub every_control: u64,
+    /// Steps per logging interval.
+    pub every_log: u64,
+    /// Steps of the whole run.
+    pub n_steps: u64,
+}
+
+impl Clock {
+    fn new(sim: &SimulationSpec, log_rate: f64) -> Self {
+        let h = sim.step;
+        let control_period = sim.control_period();
+        Self {
+            h,
+            control_period,
+            every_control: ((control_period / h).round() as u64).max(1),
+            every_log: ((1.0 / (log_rate * h)).round() as u64).max(1),
+            n_steps: (sim.duration / h).round() as u64,
+        }
+    }
+    /// The time of step `k` (s).
+    pub fn t(&self, k: u64) -> f64 {
+        k as f64 * self.h
+    }
+}
+
+pub(crate) fn scene_err(key: &str, message: impl Into<String>) -> SimError {
+    SimError::Scene {
+        key: key.to_owned(),
+        message: message.into(),
+    }
+}
+
+/// Resolves a plan for the vehicle type the scene names.
+struct Resolve<'a>(&'a Scene);
+
+impl KindVisitor for Resolve<'_> {
+    type Output = Result<Plan, SimError>;
+    fn visit<V: BuiltIn>(self) -> Self::Output {
+        Plan::resolve_for::<V>(self.0)
+    }
+}
+
+/// What uses a trim in `scene`, as the key that uses it and why, when the scene has no
+/// `[plant] speed` to trim at (given a speed, the trim is always made). `None`: nothing.
+fn trim_user(scene: &Scene) -> Option<(String, String)> {
+    if scene.plant.kind == PlantKind::Linear {
+        let why = "a linear plant is the linear model at the trim".to_owned();
+        return Some(("plant.kind".into(), why));
+    }
+    for (ci, set) in scene.controllers.iter().enumerate() {
+        for plane in Plane::ALL {
+            if let Some(spec) = set.plane(plane).filter(|s| !s.is_open_loop()) {
+                let why = format!(
+                    "the {plane} controller is designed on the linear model at the trim ({})",
+                    spec.kind_name()
+                );
+                return Some((format!("controller[{ci}].{plane}"), why));
+            }
+        }
+    }
+    let init = &scene.vehicle.initial;
+    if init.u.is_none() {
+        let why = "the initial speed `u` is left to the trim (give `[vehicle] initial.u`)";
+        return Some(("vehicle.initial".into(), why.into()));
+    }
+    if scene.plant.propeller_rpm.is_none() && init.n_rpm.is_none() {
+        let why = "the propeller is left at the trim's speed (give `propeller_rpm`)";
+        return Some(("plant".into(), why.into()));
+    }
+    None
+}
+
+/// The trim's propeller speed and nominal models, when a trim is made: `None` for a scene
+/// without `speed` that needs none, and for open-loop fins on the nonlinear vehicle that
+/// give the propeller where the vehicle cannot trim.
+fn trimmed<V: BuiltIn>(
+    scene: &Scene,
+    nominal: &V,
+) -> Result<Option<(f64, PerPlane<Plant>)>, SimError> {
+    let Some(speed) = scene.plant.speed else {
+        return match trim_user(scene) {
+            Some((key, why)) => Err(scene_err(
+                "plant.speed",
+                format!("missing field `speed` (m/s, the trim speed): {why} (at `{key}`)"),
+            )),
+            None => Ok(None),
+        };
+    };
+    let nonlinear = scene.plant.kind == PlantKind::Nonlinear;
+    match models::models(nominal, speed, scene.plant.model) {
+        Ok((n, steering, diving)) => Ok(Some((n, PerPlane { steering, diving }))),
+        // Open-loop fins on the nonlinear vehicle need no trim when the propeller is given.
+        Err(_)
+            if nonlinear
+                && checks::open_loop_only(scene)
+                && scene.plant.propeller_rpm.is_some() =>
+        {
+            Ok(None)
+        }
+        Err(e) => Err(e),
+    }
+}
+
+impl Plan {
+    /// Resolve `scene`; errors name the scene key they are about.
+    pub fn resolve(scene: &Scene) -> Result<Self, SimError> {
+        scene.vehicle.model.visit(Resolve(scene))
+    }
+
+    fn resolve_for<V: BuiltIn>(scene: &Scene) -> Result<Self, SimError> {
+        let nonlinear = scene.plant.kind == PlantKind::Nonlinear;
+        checks::check_planes::<V>(scene)?;
+        let uncertainty = scene.environment.uncertainty.filter(|u| u.percent > 0.0);
+        let (params, nominal) = vehicle::nominal_of::<V>(&scene.vehicle)?;
+        checks::check_station(scene, &nominal)?;
+        let trim = trimmed(scene, &nominal)?;
+        let has_nominal = trim.is_some();
+        let init = &scene.vehicle.initial;
+        let (n_trim, planes) = trim.unwrap_or_else(|| {
+            let n = scene.plant.propeller_rpm.or(init.n_rpm).unwrap_or(0.0);
+            let none = models::NO_MODEL;
+            (
+                n,
+                PerPlane {
+                    steering: none,
+                    diving: none,
+                },
+            )
+        });
+        let mut perturbation = BTreeMap::new();
+        let simulated = match (nonlinear, uncertainty) {
+            (true, Some(u)) => {
+                let (pp, f) = perturb::perturb::<V>(&params, &u)?;
+                perturbation = f;
+                V::build(pp, &scene.vehicle.physics)
+                    .map_err(|e| scene_err("environment.uncertainty", e.to_string()))?
+            }
+            _ => nominal.clone(),
+        };
+        let truth = (!nonlinear).then(|| {
+            let plane = scene.plant.plane.unwrap_or(Plane::Diving);
+            match uncertainty {
+                Some(u) => {
+                    let (t, f) = perturb_plant(&planes[plane], plane, &u);
+                    perturbation = f;
+                    t
+                }
+                None => planes[plane],
+            }
+        });
+        let limit = |plane: Plane| {
+            V::input_of(plane)
+                .and_then(|i| nominal.input_limit(i))
+                .unwrap_or(fathom_scene::DEFAULT_FIN_MAX)
+        };
+        let clock = Clock::new(&scene.simulation, scene.output.log_rate);
+        let vehicle: AnyVehicle = simulated.into();
+        let schedules = checks::schedules::<V>(scene)?;
+        check_contact(scene, &vehicle, &nominal.hull())?;
+        Ok(Self {
+            input_limit: PerPlane {
+                steering: limit(Plane::Steering),
+                diving: limit(Plane::Diving),
+            },
+            designs: controllers::design_all(scene, &planes, clock.control_period)?,
+            scene: scene.clone(),
+            vehicle,
+            clock,
+            // Checked by `trimmed`: without a speed, the initial `u` is given.
+            speed: scene.plant.speed.or(init.u).unwrap_or(0.0),
+            hull: nominal.hull(),
+            n_trim_rpm: n_trim,
+            nominal: planes,
+            has_nominal,
+            truth,
+            perturbation,
+            schedules,
+        })
+    }
+
+    /// The initial state the runs start from (the scene's `[vehicle] initial`).
+    pub fn initial(&self) -> InitialState {
+        self.scene.vehicle.initial
+    }
+
+    /// This plan with the runs starting from `initial` instead: the trim and the designs
+    /// stay (they do not depend on it); a plan without a trim is checked again, since its
+    /// initial speed and propeller stand in for the trim's.
+    pub fn with_initial(mut self, initial: InitialState) -> Result<Self, SimError> {
+        self.scene.vehicle.initial = initial;
+        if self.scene.plant.speed.is_none() {
+            if let Some((key, why)) = trim_user(&self.scene) {
+                return Err(scene_err(
+                    &key,
+                    format!("this plan has no trim (no `[plant] speed`): {why}"),
+                ));
+            }
+            let init = &self.scene.vehicle.initial;
+            self.speed = init.u.unwrap_or(self.speed);
+            if self.scene.plant.propeller_rpm.is_none() {
+                self.n_trim_rpm = init.n_rpm.unwrap_or(self.n_trim_rpm);
+            }
+        }
+        Ok(self)
+    }
+
+    /// This plan simulating `secs` instead of the scene's duration (a command line's
+    /// `--duration`, the Python package's `duration=`); refused when not a number of
+    /// seconds > 0, or shorter than one step (the run would take none).
+    pub fn with_duration(mut self, secs: f64) -> Result<Self, SimError> {
+        self.scene
+            .set_duration(secs)
+            .map_err(|m| scene_err("simulation.duration", m))?;
+        self.clock = Clock::new(&self.scene.simulation, self.scene.output.log_rate);
+        Ok(self)
+    }
+
+    /// The number of controller sets (runs) of the plan.
+    pub fn sets(&self) -> usize {
+        self.scene.controllers.len()
+    }
+}
+
+/// A responding world's contact laws, checked against the vehicle's weight and the step.
+fn check_contact(scene: &Scene, vehicle: &AnyVehicle, hull: &Hull) -> Result<(), SimError> {
+    use crate::hull::HullParts;
+    if let Some(w) = &scene.world
+        && w.on_collision == fathom_scene::CollisionAction::Respond
+    {
+        let mp = vehicle.mass_properties();
+        let points = hull.contact_points().len();
+        crate::world::check_contact(w, points, mp.mass, mp.g, scene.simulation.step)?;
+    }
+    Ok(())
+}
