@@ -8,8 +8,12 @@
 //! - [`sim`]: the steppable closed-loop [`sim::Run`], the world, metrics, sweeps, recorders;
 //! - [`output`]: files written as one set under temporary names and committed together,
 //!   so a failed or interrupted writer never leaves a half-written file in place;
-//! - [`rerun`] (feature `rerun`, on by default and for the `fathom` binary): Rerun
-//!   recordings. Without it, using fathom as a library does not build the Rerun SDK.
+//! - [`rerun`] (feature `rerun`, off by default; the `fathom` binary and the Python package
+//!   turn it on): Rerun recordings. Without it, using fathom as a library does not build the
+//!   Rerun SDK.
+//!
+//! The `fathom` command line is its own crate (`crates/fathom-cli`): depending on this
+//! library builds none of its crates (clap, plotters, indicatif, ctrlc, csv).
 //!
 //! ```
 //! use fathom::model::{Current, NpsAuv2, Vehicle};
@@ -27,4 +31,3 @@ pub use fathom_scene as scene;
 pub use fathom_sim as sim;
 
 pub mod output;
-pub mod paper;

@@ -8,10 +8,10 @@
 use std::path::Path;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let tables = fathom::paper::compute(&root.join("scenes/paper"))?;
+    let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+    let tables = fathom_cli::paper::compute(&root.join("scenes/paper"))?;
     for t in &tables {
-        println!("{}", fathom::paper::markdown(t));
+        println!("{}", fathom_cli::paper::markdown(t));
     }
     let args: Vec<String> = std::env::args().collect();
     if let [_, flag, path] = args.as_slice()
@@ -19,7 +19,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     {
         // Written whole, then renamed: an interrupted run keeps the old file.
         let tmp = format!("{path}.tmp");
-        std::fs::write(&tmp, fathom::paper::to_csv(&tables)?)?;
+        std::fs::write(&tmp, fathom_cli::paper::to_csv(&tables)?)?;
         std::fs::rename(&tmp, path)?;
         eprintln!("wrote {path}");
     }

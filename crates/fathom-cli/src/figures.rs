@@ -165,7 +165,7 @@ fn draw_panel(area: &Area, label: &str, lines: &[RunLines]) -> anyhow::Result<()
         .x_desc("t (s)")
         .y_desc(label)
         // A tick at zero computed as 1e-16 reads as zero.
-        .y_label_formatter(&|y| fathom::paper::fmt3(if y.abs() < 1e-12 { 0.0 } else { *y }))
+        .y_label_formatter(&|y| fathom_cli::paper::fmt3(if y.abs() < 1e-12 { 0.0 } else { *y }))
         .draw()?;
     for (i, (run, main, second)) in lines.iter().enumerate() {
         let c = COLOURS[i % COLOURS.len()];

@@ -18,7 +18,7 @@ pub fn fathom() -> Command {
 }
 
 pub fn repo() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
 }
 
 /// The reference folder (`FATHOM_REFERENCE_DIR` overrides `tests/reference`).

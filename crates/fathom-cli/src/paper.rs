@@ -7,8 +7,8 @@
 //! that moves a published number fails until the document says the new one.
 //!
 //! ```no_run
-//! let tables = fathom::paper::compute(std::path::Path::new("scenes/paper"))?;
-//! println!("{}", fathom::paper::markdown(&tables[0]));
+//! let tables = fathom_cli::paper::compute(std::path::Path::new("scenes/paper"))?;
+//! println!("{}", fathom_cli::paper::markdown(&tables[0]));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 

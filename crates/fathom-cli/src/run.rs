@@ -412,7 +412,7 @@ pub fn scenes(args: &ScenesArgs) -> Result<(), Failure> {
         if local.is_dir() {
             local
         } else {
-            PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes"))
+            PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes"))
         }
     });
     let mut files = Vec::new();
