@@ -74,6 +74,14 @@ pub enum SimError {
         /// The channels the run has, comma-separated.
         available: String,
     },
+    /// A run of a controller set the plan does not have.
+    #[error("no controller set {set}: the plan has {sets}")]
+    NoSet {
+        /// The index asked for.
+        set: usize,
+        /// How many sets the plan has.
+        sets: usize,
+    },
     /// The run was interrupted (Ctrl-C) at this time.
     #[error("interrupted at t = {t_secs:.3} s")]
     Interrupted {

@@ -36,6 +36,23 @@
 //! assert!(depth > 0.1 && depth < 5.0, "z = {depth} m");
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! A plane's input driven from outside instead of its controller, between steps:
+//!
+//! ```
+//! # use fathom_sim::{Run, Plan};
+//! # let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/demo.toml")).unwrap();
+//! # let scene = fathom_scene::SceneSource::new("demo.toml", text).parse().unwrap();
+//! let plan = Plan::resolve(&scene)?;
+//! let mut run = Run::new(&plan, 0)?;
+//! while run.t() < 5.0 {
+//!     run.set_plane_command(fathom_model::Plane::Steering, 0.1)?; // hard over to port
+//!     run.step(&mut [])?;
+//! }
+//! // The rudder turned the vehicle to port (psi decreases, MSS sign convention).
+//! assert!(run.plane_state(fathom_model::Plane::Steering).unwrap()[2] < 0.0);
+//! # Ok::<(), fathom_sim::SimError>(())
+//! ```
 
 pub mod contact;
 pub mod environment;

@@ -456,6 +456,11 @@ impl World {
         })
     }
 
+    /// Whether a contact ends the run (`on_collision = "stop"`).
+    pub fn stops_on_contact(&self) -> bool {
+        self.on_collision == CollisionAction::Stop
+    }
+
     /// Make contacts push back (`on_collision = "respond"`): the hull's contact points
     /// `skin` (body axes) on a vehicle of mass `mass` (kg) under gravity `g`, integrated at
     /// the step `h` (s). A stiffness too high for the step is an error at its key.

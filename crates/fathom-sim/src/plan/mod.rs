@@ -10,6 +10,7 @@
 mod checks;
 pub(crate) mod controllers;
 mod models;
+mod parts;
 mod perturb;
 mod vehicle;
 
@@ -20,10 +21,14 @@ use fathom_model::PerPlane;
 use fathom_model::hull::Hull;
 use fathom_model::vehicles::KindVisitor;
 pub use fathom_model::{AnyVehicle, BuiltIn};
-use fathom_scene::{InitialState, Plane, PlantKind, Scene, SimulationSpec};
+use fathom_scene::{CurrentSpec, InitialState, Plane, PlantKind, Scene, SimulationSpec};
 
 pub use controllers::PlaneDesign;
 pub use models::plant_of;
+pub use parts::{
+    Initial, PlanePlan, ReferenceSource, Schedule, SetPlan, Station, Stepper, TimeReference,
+    WorldPlan,
+};
 pub use perturb::perturb_plant;
 pub use vehicle::vehicle_of;
 
@@ -32,17 +37,38 @@ use crate::SimError;
 /// A scene resolved for running.
 #[derive(Debug, Clone)]
 pub struct Plan {
-    /// The scene it was resolved from.
+    /// The scene it was resolved from (for callers that report on it; a run reads the
+    /// parts below).
     pub scene: Scene,
+    /// The scene's name.
+    pub name: String,
     /// The simulated vehicle (perturbed, for a nonlinear plant with uncertainty).
     pub vehicle: AnyVehicle,
     /// The step, control and logging rates.
     pub clock: Clock,
+    /// The integrator of every step.
+    pub stepper: Stepper,
+    /// The initial-state components the scene sets (SI, rad).
+    pub initial: Initial,
+    /// The plane of a linear plant; `None` for the nonlinear vehicle.
+    pub linear: Option<Plane>,
+    /// The ocean current.
+    pub current: Option<CurrentSpec>,
+    /// The matched disturbance `a sin(omega t)` on every plane input, as `(a, omega)`.
+    pub disturbance: Option<(f64, f64)>,
+    /// The world, when the scene has one (nonlinear plant).
+    pub world: Option<WorldPlan>,
+    /// Metrics leave out the first `settle` seconds after each reference step (s).
+    pub settle: f64,
+    /// The waypoint path drawn in a recording (NED, m); empty without waypoints.
+    pub reference_path: Vec<[f64; 3]>,
     /// The operating speed (m/s): `[plant] speed`, or without it the initial `u`.
     pub speed: f64,
     /// The propeller speed of the operating point (rpm): the trim's, or without a trim the
     /// plant's `propeller_rpm` (else the initial `n_rpm`).
     pub n_trim_rpm: f64,
+    /// The propeller command (rpm): `[plant] propeller_rpm`, else the operating point's.
+    pub propeller_rpm: f64,
     /// The nominal plane models (controllers are designed on them).
     pub nominal: PerPlane<Plant>,
     /// `false` when no trim was made (a scene that needs none, or open-loop controllers on
@@ -55,10 +81,9 @@ pub struct Plan {
     pub perturbation: BTreeMap<String, f64>,
     /// The hull outline (of the nominal vehicle's dimensions).
     pub hull: Hull,
-    /// Per controller set, its open-loop schedules as (command channel index, schedule).
-    pub schedules: Vec<Vec<(usize, fathom_scene::Schedule)>>,
-    /// Per controller set, each plane's controller as designed on the nominal model.
-    pub designs: Vec<PerPlane<Option<PlaneDesign>>>,
+    /// Every controller set, planned: its planes' loops (controllers designed on the
+    /// nominal models), schedules and station keeping.
+    pub sets: Vec<SetPlan>,
     /// The plane input limit a controller without `input_max` gets: the seed paper's
     /// 0.5 rad for fins, the vehicle's own limit for other inputs (the Otter's `n_max`).
     pub input_limit: PerPlane<f64>,
@@ -231,12 +256,40 @@ impl Plan {
         let vehicle: AnyVehicle = simulated.into();
         let schedules = checks::schedules::<V>(scene)?;
         check_contact(scene, &vehicle, &nominal.hull())?;
+        let input_limit = PerPlane {
+            steering: limit(Plane::Steering),
+            diving: limit(Plane::Diving),
+        };
+        let designs = controllers::design_all(scene, &planes, clock.control_period)?;
+        let hull_length = nominal.hull().length();
+        let sets = scene
+            .controllers
+            .iter()
+            .zip(designs)
+            .zip(schedules)
+            .map(|((set, designs), schedules)| {
+                let schedules = schedules
+                    .iter()
+                    .map(|(i, s)| (*i, Schedule::of(s)))
+                    .collect();
+                parts::set_plan(scene, set, designs, &input_limit, schedules, hull_length)
+            })
+            .collect();
         Ok(Self {
-            input_limit: PerPlane {
-                steering: limit(Plane::Steering),
-                diving: limit(Plane::Diving),
-            },
-            designs: controllers::design_all(scene, &planes, clock.control_period)?,
+            input_limit,
+            sets,
+            stepper: Stepper::new(&scene.simulation)?,
+            initial: Initial::from(&scene.vehicle.initial),
+            linear: (!nonlinear).then(|| scene.plant.plane.unwrap_or(Plane::Diving)),
+            current: scene.environment.current,
+            disturbance: scene
+                .environment
+                .disturbance
+                .map(|d| (d.amplitude, d.omega)),
+            world: scene.world.as_ref().map(WorldPlan::of),
+            settle: scene.output.settle,
+            reference_path: parts::reference_path(scene),
+            name: scene.name.clone(),
             scene: scene.clone(),
             vehicle,
             clock,
@@ -244,11 +297,11 @@ impl Plan {
             speed: scene.plant.speed.or(init.u).unwrap_or(0.0),
             hull: nominal.hull(),
             n_trim_rpm: n_trim,
+            propeller_rpm: scene.plant.propeller_rpm.unwrap_or(n_trim),
             nominal: planes,
             has_nominal,
             truth,
             perturbation,
-            schedules,
         })
     }
 
@@ -262,6 +315,8 @@ impl Plan {
     /// initial speed and propeller stand in for the trim's.
     pub fn with_initial(mut self, initial: InitialState) -> Result<Self, SimError> {
         self.scene.vehicle.initial = initial;
+        self.initial = Initial::from(&initial);
+        self.reference_path = parts::reference_path(&self.scene);
         if self.scene.plant.speed.is_none() {
             if let Some((key, why)) = trim_user(&self.scene) {
                 return Err(scene_err(
@@ -273,6 +328,7 @@ impl Plan {
             self.speed = init.u.unwrap_or(self.speed);
             if self.scene.plant.propeller_rpm.is_none() {
                 self.n_trim_rpm = init.n_rpm.unwrap_or(self.n_trim_rpm);
+                self.propeller_rpm = self.n_trim_rpm;
             }
         }
         Ok(self)
@@ -287,11 +343,6 @@ impl Plan {
             .map_err(|m| scene_err("simulation.duration", m))?;
         self.clock = Clock::new(&self.scene.simulation, self.scene.output.log_rate);
         Ok(self)
-    }
-
-    /// The number of controller sets (runs) of the plan.
-    pub fn sets(&self) -> usize {
-        self.scene.controllers.len()
     }
 }
 

@@ -6,34 +6,25 @@ use fathom_model::kinematics::EulerTrig;
 use fathom_model::linearize::Trimmable;
 use fathom_model::vehicles::VehicleVisitor;
 use fathom_model::{BuiltIn, PerPlane, Plane, StateVector};
-use fathom_scene::InitialState;
 use nalgebra::Vector3;
 
-use super::plant::{Disturbance, LinearSim, NonlinearSim, PlantSim, Stepper};
-use crate::SimError;
+use super::plant::{Disturbance, LinearSim, NonlinearSim, PlantSim};
 use crate::environment::CurrentProcess;
-use crate::plan::Plan;
+use crate::plan::{Initial, Plan, Stepper};
 
 /// The plant of a plan, at its initial state.
-pub(crate) fn plant(plan: &Plan) -> Result<Box<dyn PlantSim>, SimError> {
-    let scene = &plan.scene;
-    let stepper = Stepper::new(&scene.simulation)?;
-    let disturbance = Disturbance(
-        scene
-            .environment
-            .disturbance
-            .map(|d| (d.amplitude, d.omega)),
-    );
-    if let Some(truth) = plan.truth {
-        let plane = scene.plant.plane.unwrap_or(Plane::Diving);
-        return Ok(Box::new(LinearSim {
+pub(crate) fn plant(plan: &Plan) -> Box<dyn PlantSim> {
+    let stepper = plan.stepper;
+    let disturbance = Disturbance(plan.disturbance);
+    if let (Some(truth), Some(plane)) = (plan.truth, plan.linear) {
+        return Box::new(LinearSim {
             plane,
             truth,
-            x: linear_initial(&scene.vehicle.initial, plane),
+            x: linear_initial(&plan.initial, plane),
             disturbance,
             stepper,
             fin_override: None,
-        }));
+        });
     }
     struct Nonlinear<'a>(&'a Plan, Stepper, Disturbance);
     impl VehicleVisitor for Nonlinear<'_> {
@@ -42,20 +33,20 @@ pub(crate) fn plant(plan: &Plan) -> Result<Box<dyn PlantSim>, SimError> {
             nonlinear(self.0, v.clone(), self.1, self.2)
         }
     }
-    Ok(plan.vehicle.visit(Nonlinear(plan, stepper, disturbance)))
+    plan.vehicle.visit(Nonlinear(plan, stepper, disturbance))
 }
 
 /// The plane state `[v r psi]` or `[q theta z]` from the scene's initial values.
-fn linear_initial(init: &InitialState, plane: Plane) -> Vector3<f64> {
+fn linear_initial(init: &Initial, plane: Plane) -> Vector3<f64> {
     match plane {
         Plane::Steering => Vector3::new(
             init.v.unwrap_or(0.0),
             init.r.unwrap_or(0.0),
-            init.psi_deg.unwrap_or(0.0).to_radians(),
+            init.psi.unwrap_or(0.0),
         ),
         Plane::Diving => Vector3::new(
             init.q.unwrap_or(0.0),
-            init.theta_deg.unwrap_or(0.0).to_radians(),
+            init.theta.unwrap_or(0.0),
             init.z.unwrap_or(0.0),
         ),
     }
@@ -68,8 +59,8 @@ fn nonlinear<V: BuiltIn>(
     disturbance: Disturbance,
 ) -> Box<dyn PlantSim> {
     let (x, u) = initial_state(&vehicle, plan);
-    let currents = CurrentProcess::new(plan.scene.environment.current);
-    let x = moving_with_current(x, &plan.scene.vehicle.initial, &currents);
+    let currents = CurrentProcess::new(plan.current);
+    let x = moving_with_current(x, &plan.initial, &currents);
     // M is positive definite for every vehicle the registry builds (its own checks).
     let m_inv = vehicle
         .mass_matrix()
@@ -92,8 +83,8 @@ fn nonlinear<V: BuiltIn>(
 /// The operating point at the initial speed and depth, the propeller at the plant's
 /// command, then every initial value the scene sets, by state name.
 fn initial_state<V: Trimmable>(vehicle: &V, plan: &Plan) -> (V::State, V::Command) {
-    let init = &plan.scene.vehicle.initial;
-    let n = plan.scene.plant.propeller_rpm.unwrap_or(plan.n_trim_rpm);
+    let init = &plan.initial;
+    let n = plan.propeller_rpm;
     let (mut x, mut u) = vehicle.operating_point(
         init.u.unwrap_or(plan.speed),
         init.z.unwrap_or(0.0),
@@ -114,9 +105,9 @@ fn initial_state<V: Trimmable>(vehicle: &V, plan: &Plan) -> (V::State, V::Comman
         ("x", init.x),
         ("y", init.y),
         ("z", init.z),
-        ("phi", init.phi_deg.map(f64::to_radians)),
-        ("theta", init.theta_deg.map(f64::to_radians)),
-        ("psi", init.psi_deg.map(f64::to_radians)),
+        ("phi", init.phi),
+        ("theta", init.theta),
+        ("psi", init.psi),
     ];
     for (name, value) in named {
         if let (Some(v), Some(i)) = (value, V::STATE_NAMES.iter().position(|n| *n == name)) {
@@ -124,13 +115,13 @@ fn initial_state<V: Trimmable>(vehicle: &V, plan: &Plan) -> (V::State, V::Comman
         }
     }
     for (fin, value) in [
-        (V::input_of(Plane::Steering), init.delta_r_deg),
-        (V::input_of(Plane::Diving), init.delta_s_deg),
+        (V::input_of(Plane::Steering), init.delta_r),
+        (V::input_of(Plane::Diving), init.delta_s),
     ] {
         if let (Some(fin), Some(d)) = (fin, value) {
             // The fin state starts deflected; its command stays the operating point's.
             let mut scratch = u;
-            vehicle.set_fin(&mut x, &mut scratch, fin, d.to_radians());
+            vehicle.set_fin(&mut x, &mut scratch, fin, d);
         }
     }
     (x, u)
@@ -139,11 +130,7 @@ fn initial_state<V: Trimmable>(vehicle: &V, plan: &Plan) -> (V::State, V::Comman
 /// The vehicle starts in its trimmed motion through the water: the velocity components the
 /// scene does not set are the trim's plus the current's (MSS body form,
 /// `fathom_model::Current::body`); those it sets are over the ground, as the state is.
-fn moving_with_current<S: StateVector>(
-    mut x: S,
-    init: &InitialState,
-    currents: &CurrentProcess,
-) -> S {
+fn moving_with_current<S: StateVector>(mut x: S, init: &Initial, currents: &CurrentProcess) -> S {
     let s = x.as_mut_slice();
     let trig = EulerTrig::new(s[9], s[10], s[11]);
     let (nu_c, _) = currents

@@ -30,7 +30,7 @@ use nalgebra::Vector3;
 use crate::SimError;
 use crate::hull::HullParts;
 use crate::metrics::{CrossTrackAccumulator, RunMetrics};
-use crate::plan::{Clock, Plan};
+use crate::plan::{Clock, Plan, Schedule};
 use crate::recorder::{PlaneSample, Recorder, Sample};
 use crate::world::{Contact, World};
 use plane_loop::{PlaneLoop, Surroundings};
@@ -53,7 +53,7 @@ impl RunOutcome {
     /// its end, the perturbation factors applied, and each set's metrics.
     pub fn document(&self, plan: &Plan) -> serde_json::Value {
         serde_json::json!({
-            "scene": plan.scene.name,
+            "scene": plan.name,
             "complete": self.failures.is_empty(),
             "perturbation": plan.perturbation,
             "runs": self.metrics,
@@ -75,14 +75,13 @@ pub struct SetOutcome {
 /// The world of a run at the vehicle's initial pose, responding to contacts when the
 /// scene says so (a stiffness too high for the step is an error at its key).
 fn world_of(plan: &Plan, plant: &dyn PlantSim) -> Result<Option<World>, SimError> {
-    let (Some(w), Some(v)) = (&plan.scene.world, plant.vehicle()) else {
+    let (Some(w), Some(v)) = (&plan.world, plant.vehicle()) else {
         return Ok(None);
     };
-    let mut world = World::new(w, plan.hull.parts())?;
-    if w.on_collision == fathom_scene::CollisionAction::Respond {
+    let mut world = World::new(&w.spec, plan.hull.parts())?;
+    if w.respond {
         let mp = plan.vehicle.mass_properties();
-        let h = plan.scene.simulation.step;
-        world.respond(plan.hull.contact_points(), mp.mass, mp.g, h)?;
+        world.respond(plan.hull.contact_points(), mp.mass, mp.g, plan.clock.h)?;
     }
     world.set_pose(&v.eta);
     if let Some(r) = world.response_mut() {
@@ -92,22 +91,8 @@ fn world_of(plan: &Plan, plant: &dyn PlantSim) -> Result<Option<World>, SimError
     Ok(Some(world))
 }
 
-/// One controller set of a plan, stepped from outside.
-///
-/// ```
-/// # use fathom_sim::{Run, Plan};
-/// # let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/demo.toml")).unwrap();
-/// # let scene = fathom_scene::SceneSource::new("demo.toml", text).parse().unwrap();
-/// let plan = Plan::resolve(&scene)?;
-/// let mut run = Run::new(&plan, 0)?;
-/// while run.t() < 5.0 {
-///     run.set_plane_command(fathom_model::Plane::Steering, 0.1)?; // hard over to port
-///     run.step(&mut [])?;
-/// }
-/// // The rudder turned the vehicle to port (psi decreases, MSS sign convention).
-/// assert!(run.plane_state(fathom_model::Plane::Steering).unwrap()[2] < 0.0);
-/// # Ok::<(), fathom_sim::SimError>(())
-/// ```
+/// One controller set of a plan, stepped from outside (the crate's docs show one driven
+/// from a program).
 pub struct Run {
     name: String,
     plant: Box<dyn PlantSim>,
@@ -119,8 +104,8 @@ pub struct Run {
     cross_track: CrossTrackAccumulator,
     failure: Option<SimError>,
     done: bool,
-    /// The scene's open-loop schedules: (command channel, schedule).
-    schedules: Vec<(usize, fathom_scene::Schedule)>,
+    /// The set's open-loop schedules: (command channel, schedule).
+    schedules: Vec<(usize, Schedule)>,
     /// Station keeping, when the set holds a position.
     station: Option<station::StationLoop>,
 }
@@ -128,14 +113,17 @@ pub struct Run {
 impl Run {
     /// The run of controller set `set` (index into the scene's `[[controller]]`), at t = 0.
     pub fn new(plan: &Plan, set: usize) -> Result<Self, SimError> {
-        let spec = &plan.scene.controllers[set];
-        let plant = initial::plant(plan)?;
+        let spec = plan.sets.get(set).ok_or(SimError::NoSet {
+            set,
+            sets: plan.sets.len(),
+        })?;
+        let plant = initial::plant(plan);
         let world = world_of(plan, plant.as_ref())?;
         let mut loops = Vec::new();
         for plane in Plane::ALL {
-            if let Some(c) = spec.plane(plane) {
+            if let Some(p) = &spec.planes[plane] {
                 let x0 = plant.plane_state(plane);
-                loops.push(PlaneLoop::new(plan, set, plane, c, x0, world.as_ref())?);
+                loops.push(PlaneLoop::new(plan, plane, p, x0, world.as_ref())?);
             }
         }
         Ok(Self {
@@ -149,10 +137,11 @@ impl Run {
             cross_track: CrossTrackAccumulator::default(),
             failure: None,
             done: false,
-            schedules: plan.schedules[set].clone(),
-            station: spec.station.as_ref().map(|st| {
-                station::StationLoop::new(st, plan.clock.control_period, plan.scene.output.settle)
-            }),
+            schedules: spec.schedules.clone(),
+            station: spec
+                .station
+                .as_ref()
+                .map(|st| station::StationLoop::new(st, plan.clock.control_period, plan.settle)),
         })
     }
 
@@ -558,13 +547,13 @@ pub fn run_paced(
 ) -> Result<RunOutcome, SimError> {
     begin(plan, recorders)?;
     let clock = plan.clock;
-    let total = clock.n_steps * plan.scene.controllers.len() as u64;
+    let total = clock.n_steps * plan.sets.len() as u64;
     let mut outcome = RunOutcome {
         metrics: Vec::new(),
         failures: Vec::new(),
         steps: 0,
     };
-    for ci in 0..plan.scene.controllers.len() {
+    for ci in 0..plan.sets.len() {
         let offset = ci as u64 * clock.n_steps;
         let mut run = Run::new(plan, ci)?;
         while !run.is_done() {

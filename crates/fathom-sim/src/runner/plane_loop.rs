@@ -6,24 +6,19 @@ use fathom_control::{
     Controller, DivingPrefilter, FinLimits, Measurement, Plant, SteeringPrefilter,
 };
 use fathom_model::Plane;
-use fathom_scene::{ControllerSpec, PrefilterStart, Reference};
 use nalgebra::{RowVector3, Vector3};
 
 use crate::SimError;
 use crate::guidance::{Los, altitude_depth};
 use crate::metrics::{CrossTrackAccumulator, PlaneAccumulator};
-use crate::plan::Plan;
+use crate::plan::{Plan, PlanePlan, ReferenceSource, TimeReference};
 use crate::recorder::{PlaneSample, VehicleSample};
 use crate::world::World;
 
-/// Default prefilter bandwidths (rad/s): steering 0.5, diving 0.25 (docs/PAPER.md).
-const OMEGA_STEERING: f64 = 0.5;
-const OMEGA_DIVING: f64 = 0.25;
-
-/// Where a plane's raw reference comes from.
+/// Where a plane's raw reference comes from, at run time.
 enum Guidance {
-    /// `Reference::at(t)`, or hold the initial output when there is no reference.
-    Time(Option<Box<Reference>>),
+    /// A function of time, or hold the initial output when there is no reference.
+    Time(Option<TimeReference>),
     /// Line-of-sight steering along waypoints.
     Los(Los),
     /// Terrain following: altitude (m) on the ray `ray` of the world's ranges.
@@ -31,28 +26,24 @@ enum Guidance {
 }
 
 impl Guidance {
-    fn new(
-        reference: Option<&Reference>,
-        key: &str,
-        plan: &Plan,
-        world: Option<&World>,
-    ) -> Result<Self, SimError> {
-        Ok(match reference {
-            Some(Reference::Waypoints(r)) => {
-                let lookahead = r.lookahead.unwrap_or(2.0 * plan.hull.length());
-                let acceptance = r.acceptance.unwrap_or(lookahead);
-                Guidance::Los(Los::new(r.waypoints.clone(), lookahead, acceptance))
-            }
-            Some(Reference::Altitude(r)) => Guidance::Altitude {
-                altitude: r.value,
+    fn new(source: &ReferenceSource, key: &str, world: Option<&World>) -> Result<Self, SimError> {
+        Ok(match source {
+            ReferenceSource::Hold => Guidance::Time(None),
+            ReferenceSource::Time(r) => Guidance::Time(Some(r.clone())),
+            ReferenceSource::Waypoints {
+                waypoints,
+                lookahead,
+                acceptance,
+            } => Guidance::Los(Los::new(waypoints.clone(), *lookahead, *acceptance)),
+            ReferenceSource::Altitude { altitude, sensor } => Guidance::Altitude {
+                altitude: *altitude,
                 ray: world
-                    .and_then(|w| w.altimeter_ray(r.sensor.as_deref()))
+                    .and_then(|w| w.altimeter_ray(sensor.as_deref()))
                     .ok_or_else(|| SimError::Scene {
                         key: format!("{key}.sensor"),
                         message: "no altimeter".into(),
                     })?,
             },
-            other => Guidance::Time(other.cloned().map(Box::new)),
         })
     }
 }
@@ -112,55 +103,34 @@ pub(crate) struct PlaneLoop {
 }
 
 impl PlaneLoop {
-    /// The loop of `plane` under `spec`, starting from the plane state `x0`.
+    /// The loop of `plane` as planned, starting from the plane state `x0`.
     pub fn new(
         plan: &Plan,
-        ci: usize,
         plane: Plane,
-        spec: &ControllerSpec,
+        planned: &PlanePlan,
         x0: Vector3<f64>,
         world: Option<&World>,
     ) -> Result<Self, SimError> {
-        let scene = &plan.scene;
         let period = plan.clock.control_period;
-        let design = plan.designs[ci][plane].as_ref().ok_or_else(|| {
-            crate::plan::scene_err(&format!("controller[{ci}].{plane}"), "no controller")
-        })?;
-        let (ctrl, surface) = (design.controller(), design.surface);
-        let nominal = plan.has_nominal.then_some(plan.nominal[plane]);
-        let reference = scene.reference.plane(plane);
-        let omega = reference.and_then(Reference::prefilter_omega);
-        let stepwise = reference.is_none_or(Reference::is_stepwise);
-        let guidance = Guidance::new(reference, &format!("reference.{plane}"), plan, world)?;
-        let spec_pf = scene.reference.prefilter;
-        let y0 = match (spec_pf.start, &guidance) {
-            (PrefilterStart::Reference, Guidance::Time(Some(r))) => r.at(0.0),
+        let guidance = Guidance::new(&planned.reference, &format!("reference.{plane}"), world)?;
+        let y0 = match (planned.start_at_reference, &guidance) {
+            (true, Guidance::Time(Some(r))) => r.at(0.0),
             _ => x0[2],
         };
+        let omega = planned.omega;
         let prefilter = match plane {
             Plane::Steering => Prefilter::Steering(
-                SteeringPrefilter::new(omega.unwrap_or(OMEGA_STEERING), y0, plan.nominal[plane])
-                    .with_sway(spec_pf.sway),
+                SteeringPrefilter::new(omega, y0, plan.nominal[plane]).with_sway(planned.sway),
             ),
-            Plane::Diving => Prefilter::Diving(DivingPrefilter::new(
-                omega.unwrap_or(OMEGA_DIVING),
-                y0,
-                plan.speed,
-            )),
+            Plane::Diving => Prefilter::Diving(DivingPrefilter::new(omega, y0, plan.speed)),
         };
-        let limits = FinLimits {
-            max: spec.fin_max_or(plan.input_limit[plane]),
-            rate: spec
-                .fins()
-                .fin_rate_deg
-                .map_or(f64::INFINITY, f64::to_radians),
-        };
+        let limits = planned.limits;
         Ok(Self {
             plane,
-            ctrl,
+            ctrl: planned.design.controller(),
             limits,
-            nominal,
-            surface,
+            nominal: plan.has_nominal.then_some(plan.nominal[plane]),
+            surface: planned.design.surface,
             prefilter,
             guidance,
             period,
@@ -170,7 +140,7 @@ impl PlaneLoop {
             e: 0.0,
             command_override: None,
             x_d: Vector3::new(0.0, 0.0, y0),
-            acc: PlaneAccumulator::new(scene.output.settle, period, limits.max, stepwise),
+            acc: PlaneAccumulator::new(plan.settle, period, limits.max, planned.stepwise),
         })
     }
 

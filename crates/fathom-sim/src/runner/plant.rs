@@ -4,12 +4,11 @@
 use fathom_control::Plant;
 use fathom_model::BuiltIn;
 use fathom_model::vehicles::MAX_ACTUATORS;
-use fathom_model::{Current, Dopri5, Integrator, ModelError, PerPlane, Plane, Rk4, StateVector};
-use fathom_scene::{IntegratorKind, SimulationSpec};
+use fathom_model::{Current, ModelError, PerPlane, Plane, StateVector};
 use nalgebra::Vector3;
 
-use crate::SimError;
 use crate::environment::CurrentProcess;
+use crate::plan::Stepper;
 use crate::recorder::VehicleSample;
 
 /// The matched disturbance `d(t) = a sin(omega t)` added to every fin input (seed eq. 56,
@@ -92,44 +91,6 @@ pub(crate) trait PlantSim: Send {
     fn hold_wrench(&mut self, tau: [f64; 6]) -> bool {
         let _ = tau;
         false
-    }
-}
-
-/// One of the model's integrators, as the scene chose.
-#[derive(Debug, Clone, Copy)]
-pub(crate) enum Stepper {
-    Rk4(Rk4),
-    Dopri5(Dopri5),
-}
-
-impl Stepper {
-    pub(crate) fn new(sim: &SimulationSpec) -> Result<Self, SimError> {
-        let scene_err = |key: &str, e: ModelError| SimError::Scene {
-            key: key.into(),
-            message: e.to_string(),
-        };
-        Ok(match sim.integrator {
-            IntegratorKind::Rk4 => {
-                Stepper::Rk4(Rk4::new(sim.step).map_err(|e| scene_err("simulation.step", e))?)
-            }
-            IntegratorKind::Dopri5 => Stepper::Dopri5(
-                Dopri5::new(sim.rtol, sim.atol, sim.step)
-                    .map_err(|e| scene_err("simulation.rtol", e))?,
-            ),
-        })
-    }
-
-    fn advance<S: StateVector>(
-        &mut self,
-        f: impl FnMut(f64, &S) -> Result<S, ModelError>,
-        t: f64,
-        x: &S,
-        h: f64,
-    ) -> Result<S, ModelError> {
-        Ok(match self {
-            Stepper::Rk4(s) => s.advance(f, t, x, h)?.0,
-            Stepper::Dopri5(s) => s.advance(f, t, x, h)?.0,
-        })
     }
 }
 

@@ -2,15 +2,14 @@
 //! heading error, the body wrench it gives turned into thruster commands by the vehicle's
 //! allocation.
 
-use fathom_scene::StationSpec;
+use crate::plan::Station;
 
 use crate::metrics::StationAccumulator;
 use crate::recorder::VehicleSample;
 
 /// The station-keeping loop of a controller set.
 pub(crate) struct StationLoop {
-    spec: StationSpec,
-    heading: f64,
+    spec: Station,
     period: f64,
     integral: [f64; 6],
     pub acc: StationAccumulator,
@@ -27,10 +26,9 @@ fn wrap(a: f64) -> f64 {
 }
 
 impl StationLoop {
-    pub fn new(spec: &StationSpec, period: f64, settle: f64) -> Self {
+    pub fn new(spec: &Station, period: f64, settle: f64) -> Self {
         Self {
             spec: spec.clone(),
-            heading: spec.heading_deg.to_radians(),
             period,
             integral: [0.0; 6],
             acc: StationAccumulator::new(settle),
@@ -55,7 +53,7 @@ impl StationLoop {
             v.eta[2] - z_d,
             wrap(v.eta[3]),
             v.eta[4],
-            wrap(v.eta[5] - self.heading),
+            wrap(v.eta[5] - self.spec.heading),
         ];
         self.acc.add(t, dx.hypot(dy), e[2], e[5]);
         let mut tau = [0.0; 6];

@@ -1,8 +1,6 @@
 //! The world follows the integrated pose: contacts become events (and may end the run),
 //! then the range sensors scan.
 
-use fathom_scene::CollisionAction;
-
 use crate::SimError;
 use crate::recorder::{Recorder, VehicleSample};
 use crate::world::{Contact, World};
@@ -27,7 +25,7 @@ pub(crate) fn follow(
         for r in recorders.iter_mut() {
             r.event(run, t, &message)?;
         }
-        if world.on_collision == CollisionAction::Stop && failure.is_none() {
+        if world.stops_on_contact() && failure.is_none() {
             failure = Some(SimError::Collision {
                 run: run.to_owned(),
                 t_secs: t,
