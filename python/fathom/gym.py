@@ -5,7 +5,7 @@ Default task (:data:`fathom.DEFAULT_TASK_SCENE`): REMUS 100 at 1.5 m/s holding h
 depth through a sequence of steps for 600 s; the agent sets both fins at 10 Hz.
 
 - action: ``Box(-1, 1, (k,))``, one entry per driven channel, scaled by the channel's
-  limit (the scene's ``fin_max``: 20 deg here).
+  limit (the scene's ``input_max``: 20 deg here).
 - observation: the signals named by ``observation`` (default
   :data:`DEFAULT_OBSERVATION`: heading error (rad, wrapped), yaw rate, sway, depth error
   (m), pitch rate, pitch, heave, surge), as float64.

@@ -2,6 +2,7 @@ use thiserror::Error;
 
 /// Errors of controller design.
 #[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
 pub enum ControlError {
     /// The Riccati iteration did not converge or the Hamiltonian has imaginary-axis
     /// eigenvalues (the pair is not stabilizable/detectable).

@@ -5,6 +5,7 @@ use thiserror::Error;
 /// A model never returns NaN silently: an input outside the model's validity, a
 /// kinematic singularity or a non-finite result is one of these variants.
 #[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
 pub enum ModelError {
     /// The Euler-angle kinematics `T(phi, theta)` is singular at `theta = +-90 deg`.
     #[error(

@@ -121,6 +121,7 @@ pub trait Trimmable: Vehicle {
 
 /// Why a trim could not be found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum TrimError {
     /// The speed needs more propeller than the vehicle has.
     #[error(

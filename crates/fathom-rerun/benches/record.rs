@@ -33,7 +33,7 @@ disturbance = { amplitude = 0.1, omega = 0.02 }
 uncertainty = { percent = 40.0 }
 [[controller]]
 name = "ude-smc"
-diving = { kind = "ude-smc", surface = [10.33, 30.16, -2.19], k = 1.0, tau = 0.1, fin_max = 0.5 }
+diving = { kind = "ude-smc", surface = [10.33, 30.16, -2.19], k = 1.0, tau = 0.1, input_max = 0.5 }
 [output]
 log_rate = 20.0
 "#;

@@ -357,7 +357,7 @@ max_range = 50.0
             ("`tau`", vec![ude.tau]),
             ("`derivative_filter`", vec![pid.derivative_filter]),
             (
-                "`fin_max` / `fin_max_deg`",
+                "`input_max` / `fin_max_deg`",
                 vec![
                     s.controllers[0]
                         .steering
@@ -392,6 +392,56 @@ max_range = 50.0
             assert!(
                 tune_row.contains(&format!("{k} = {v}")),
                 "tune row: {k} = {v}"
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod aliases {
+    //! `fin_max`, the older name of `input_max`, still reads the same limit, and an error
+    //! about the limit points at the key as the file spells it.
+
+    use super::*;
+
+    fn scene(limit: &str) -> String {
+        format!(
+            "name = \"alias\"\n[vehicle]\nmodel = \"remus100\"\n[plant]\nkind = \"nonlinear\"\nspeed = 1.5\n[simulation]\nduration = 1.0\n[reference.diving]\nkind = \"constant\"\nvalue = 5.0\n[[controller]]\nname = \"a\"\ndiving = {{ kind = \"pid\", kp = 1.0, ki = 0.0, kd = 0.0, {limit} }}\n"
+        )
+    }
+
+    #[test]
+    fn fin_max_is_an_alias_of_input_max() {
+        let parse = |limit: &str| {
+            SceneSource::new("alias.toml", scene(limit))
+                .parse()
+                .unwrap_or_else(|e| panic!("{e}"))
+        };
+        let new = parse("input_max = 0.3");
+        let old = parse("fin_max = 0.3");
+        assert_eq!(new, old);
+        let limit = new.controllers[0]
+            .diving
+            .as_ref()
+            .map(ControllerSpec::fin_max);
+        assert_eq!(limit, Some(0.3));
+    }
+
+    #[test]
+    fn a_bad_limit_points_at_the_key_as_written() {
+        for key in ["input_max", "fin_max", "fin_max_deg"] {
+            let err = SceneSource::new("alias.toml", scene(&format!("{key} = -1.0")))
+                .parse()
+                .expect_err("a negative limit");
+            let at = err.location.as_ref().expect("a location");
+            assert_eq!(at.line, 14, "{key}: {err}");
+            let key_at = at
+                .text
+                .find(&format!("{key} ="))
+                .expect("the key on the line");
+            assert!(
+                at.column > key_at,
+                "{key}: marks the key's value, not its table: {err}"
             );
         }
     }

@@ -4,8 +4,13 @@ use std::ops::Range;
 
 use toml::de::{DeTable, DeValue};
 
+/// Keys and the other names a scene may give them by: an older name (`#[serde(alias)]`),
+/// or a degree form of another name.
+const ALIASES: [(&str, &str); 2] = [("input_max", "fin_max"), ("input_max", "fin_max_deg")];
+
 /// The span of the value at `path` (`a.b[2].c`), or of the deepest table found on the way.
-/// A key given in its degree form (`fin_max_deg` for `fin_max`) is found under either name.
+/// A key given in its degree form (`fin_max_deg` for `fin_max`) or by an older name
+/// ([`ALIASES`]) is found under either name.
 pub(crate) fn find(text: &str, path: &str) -> Option<Range<usize>> {
     let doc = DeTable::parse(text).ok()?;
     let mut table = doc.get_ref();
@@ -17,10 +22,12 @@ pub(crate) fn find(text: &str, path: &str) -> Option<Range<usize>> {
             None => (*seg, None),
         };
         let deg = format!("{name}_deg");
+        let is_alias = |k: &str| ALIASES.iter().any(|(n, a)| *n == name && *a == k);
         let found = table
             .iter()
             .find(|(k, _)| k.get_ref().as_ref() == name)
-            .or_else(|| table.iter().find(|(k, _)| *k.get_ref().as_ref() == *deg));
+            .or_else(|| table.iter().find(|(k, _)| *k.get_ref().as_ref() == *deg))
+            .or_else(|| table.iter().find(|(k, _)| is_alias(k.get_ref().as_ref())));
         let Some((key, value)) = found else {
             return best;
         };

@@ -650,7 +650,9 @@ pub struct UdeSmcSpec {
     /// Integrate eq. 39 as printed (winds up while the fin saturates).
     #[serde(default)]
     pub paper_form: bool,
-    pub fin_max: Option<f64>,
+    /// The input's magnitude limit, in its unit (`fin_max` is the older name).
+    #[serde(alias = "fin_max")]
+    pub input_max: Option<f64>,
     pub fin_max_deg: Option<f64>,
     pub fin_rate_deg: Option<f64>,
 }
@@ -669,7 +671,9 @@ pub struct SmcSpec {
     pub boundary_layer: Option<f64>,
     #[serde(default)]
     pub paper_form: bool,
-    pub fin_max: Option<f64>,
+    /// The input's magnitude limit, in its unit (`fin_max` is the older name).
+    #[serde(alias = "fin_max")]
+    pub input_max: Option<f64>,
     pub fin_max_deg: Option<f64>,
     pub fin_rate_deg: Option<f64>,
 }
@@ -687,7 +691,9 @@ pub struct PidSpec {
     pub tune: Option<PidTune>,
     #[serde(default = "default_derivative_filter")]
     pub derivative_filter: f64,
-    pub fin_max: Option<f64>,
+    /// The input's magnitude limit, in its unit (`fin_max` is the older name).
+    #[serde(alias = "fin_max")]
+    pub input_max: Option<f64>,
     pub fin_max_deg: Option<f64>,
     pub fin_rate_deg: Option<f64>,
 }
@@ -702,7 +708,9 @@ pub struct OpenLoopSpec {
     pub values: Vec<f64>,
     #[serde(default)]
     pub values_deg: Vec<f64>,
-    pub fin_max: Option<f64>,
+    /// The input's magnitude limit, in its unit (`fin_max` is the older name).
+    #[serde(alias = "fin_max")]
+    pub input_max: Option<f64>,
     pub fin_max_deg: Option<f64>,
     pub fin_rate_deg: Option<f64>,
 }
@@ -727,8 +735,9 @@ impl OpenLoopSpec {
 /// The fin keys every controller kind has.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FinKeys {
-    /// Fin limit (rad).
-    pub fin_max: Option<f64>,
+    /// The input's magnitude limit, in its unit (rad for a fin; the key `input_max`, or
+    /// its older name `fin_max`).
+    pub input_max: Option<f64>,
     /// Fin limit (deg).
     pub fin_max_deg: Option<f64>,
     /// Fin rate limit (deg/s); none by default.
@@ -753,14 +762,14 @@ impl ControllerSpec {
 
     /// The fin keys of whichever kind.
     pub fn fins(&self) -> FinKeys {
-        let (fin_max, fin_max_deg, fin_rate_deg) = match self {
-            ControllerSpec::UdeSmc(c) => (c.fin_max, c.fin_max_deg, c.fin_rate_deg),
-            ControllerSpec::Smc(c) => (c.fin_max, c.fin_max_deg, c.fin_rate_deg),
-            ControllerSpec::Pid(c) => (c.fin_max, c.fin_max_deg, c.fin_rate_deg),
-            ControllerSpec::OpenLoop(c) => (c.fin_max, c.fin_max_deg, c.fin_rate_deg),
+        let (input_max, fin_max_deg, fin_rate_deg) = match self {
+            ControllerSpec::UdeSmc(c) => (c.input_max, c.fin_max_deg, c.fin_rate_deg),
+            ControllerSpec::Smc(c) => (c.input_max, c.fin_max_deg, c.fin_rate_deg),
+            ControllerSpec::Pid(c) => (c.input_max, c.fin_max_deg, c.fin_rate_deg),
+            ControllerSpec::OpenLoop(c) => (c.input_max, c.fin_max_deg, c.fin_rate_deg),
         };
         FinKeys {
-            fin_max,
+            input_max,
             fin_max_deg,
             fin_rate_deg,
         }
@@ -771,11 +780,11 @@ impl ControllerSpec {
         self.fin_max_or(DEFAULT_FIN_MAX)
     }
 
-    /// The input limit as the scene gives it (`fin_max`, or `fin_max_deg` in rad), else
+    /// The input limit as the scene gives it (`input_max`, or `fin_max_deg` in rad), else
     /// `default` (the vehicle's own, for an input that is not a fin).
     pub fn fin_max_or(&self, default: f64) -> f64 {
         let f = self.fins();
-        f.fin_max
+        f.input_max
             .or(f.fin_max_deg.map(f64::to_radians))
             .unwrap_or(default)
     }

@@ -336,14 +336,14 @@ fn environment(s: &Scene) -> Check {
 
 fn fins(path: &str, c: &ControllerSpec) -> Check {
     let f = c.fins();
-    if f.fin_max.is_some() && f.fin_max_deg.is_some() {
+    if f.input_max.is_some() && f.fin_max_deg.is_some() {
         return Err((
-            format!("{path}.fin_max"),
-            "give fin_max or fin_max_deg, not both".into(),
+            format!("{path}.input_max"),
+            "give input_max or fin_max_deg, not both".into(),
         ));
     }
     positive(
-        &format!("{path}.fin_max"),
+        &format!("{path}.input_max"),
         c.fin_max(),
         "the fin limit (saturation)",
     )?;

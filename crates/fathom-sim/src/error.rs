@@ -5,6 +5,7 @@ use crate::recorder::RecordError;
 
 /// Why a scenario could not be built or a run stopped.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum SimError {
     /// A scene value the simulator cannot use; `key` is the dotted path in the scene file.
     #[error("{key}: {message}")]

@@ -123,6 +123,7 @@ impl RunInfo {
 
 /// A recorder failed.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum RecordError {
     /// Writing failed.
     #[error("cannot write the {what}")]

@@ -422,6 +422,7 @@ pub fn summary_of(metric: &str, groups: Groups) -> Vec<SummaryRow> {
 
 /// Why shards do not merge.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum MergeError {
     /// Two shards hold the same run.
     #[error("run {0} appears in two shards")]

@@ -82,7 +82,7 @@ pub(super) fn check_planes<V: BuiltIn>(scene: &Scene) -> Result<(), SimError> {
                 return Err(scene_err(
                     &format!("controller[{ci}].{plane}.{key}"),
                     format!(
-                        "{}'s {plane} input {} is in {}, not an angle: give `fin_max` in {}",
+                        "{}'s {plane} input {} is in {}, not an angle: give `input_max` in {}",
                         V::NAME,
                         V::FIN_NAMES[V::input_of(plane).unwrap_or(0)],
                         V::INPUT_UNIT,

@@ -186,14 +186,14 @@ fn the_otter_cannot_dive_nor_take_degrees_for_its_shaft_speeds() {
     let heading = std::fs::read_to_string(crate::repo().join("scenes/missions/otter_heading.toml"))
         .expect("scene");
     let diving = heading.replace(
-        "steering = { kind = \"pid\", tune = { crossover = 0.6 }, fin_max = 30.0 }",
-        "steering = { kind = \"pid\", tune = { crossover = 0.6 }, fin_max = 30.0 }\ndiving = { kind = \"open-loop\", times = [0.0], values = [0.0] }",
+        "steering = { kind = \"pid\", tune = { crossover = 0.6 }, input_max = 30.0 }",
+        "steering = { kind = \"pid\", tune = { crossover = 0.6 }, input_max = 30.0 }\ndiving = { kind = \"open-loop\", times = [0.0], values = [0.0] }",
     );
     let (key, message) = refused(&diving);
     assert_eq!(key, "controller[0].diving");
     assert!(message.contains("no diving input"), "{message}");
     let degrees = heading.replace(
-        "fin_max = 30.0 }\n\n[[controller]]\nname = \"smc\"",
+        "input_max = 30.0 }\n\n[[controller]]\nname = \"smc\"",
         "fin_max_deg = 30.0 }\n\n[[controller]]\nname = \"smc\"",
     );
     assert_ne!(degrees, heading);
