@@ -230,3 +230,40 @@ proptest! {
         }
     }
 }
+
+/// The bad-scene corpus (`tests/scenes/bad/expected.txt`) through the library, as every
+/// caller meets it: each file is refused by `SceneSource::parse_with_files` or by
+/// `Plan::resolve` (located in the file by `SimError::locate_in`), at the expected line and
+/// saying the expected words. The CLI's tests check the same files' exit codes.
+#[test]
+fn the_bad_scene_corpus_is_refused_by_the_library_at_its_lines() {
+    let dir = repo().join("tests/scenes/bad");
+    let expected = std::fs::read_to_string(dir.join("expected.txt")).expect("expected.txt");
+    let mut n = 0;
+    for line in expected
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+    {
+        let parts: Vec<&str> = line.split(" | ").collect();
+        let (file, line_no, words) = (parts[0], parts[1], parts[2]);
+        let path = dir.join(file);
+        let source = SceneSource::new(&path, std::fs::read_to_string(&path).expect("scene"));
+        let err = match source.parse_with_files(|p| std::fs::read_to_string(p)) {
+            Err(e) => e,
+            Ok(scene) => match Plan::resolve(&scene) {
+                Err(e) => e
+                    .locate_in(&source)
+                    .unwrap_or_else(|e| panic!("{file}: not a scene error: {e}")),
+                Ok(_) => panic!("{file}: resolved, but it should be refused"),
+            },
+        };
+        let at = err.location.as_ref().map(|l| l.line.to_string());
+        assert_eq!(at.as_deref(), Some(line_no), "{file}: the line of\n{err}");
+        let text = err.to_string();
+        for w in words.split("; ") {
+            assert!(text.contains(w), "{file}: should say `{w}`:\n{text}");
+        }
+        n += 1;
+    }
+    assert!(n >= 27, "the corpus has {n} files");
+}
