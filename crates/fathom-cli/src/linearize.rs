@@ -1,8 +1,9 @@
 //! `fathom linearize`: trim, the full Jacobians, and the reduced steering and diving models.
 
 use clap::Args;
+use fathom_model::Actuated;
 use fathom_model::linearize::{
-    LinearModel, Linearization, RIGID_BODY_STATES, TrimOf, Trimmable, linearize, trim,
+    LinearModel, Linearization, RIGID_BODY_STATES, TrimOf, linearize, trim,
 };
 use fathom_model::vehicles::VehicleVisitor;
 use fathom_model::{AnyVehicle, BuiltIn};
@@ -57,7 +58,7 @@ pub struct Report {
     pub diving_with_heave: Option<PlaneModels>,
 }
 
-fn trim_summary<V: Trimmable>(t: &TrimOf<V>) -> (Value, String) {
+fn trim_summary<V: Actuated>(t: &TrimOf<V>) -> (Value, String) {
     let j = json!({
         "n_rpm": t.n_rpm,
         "w": t.w,
@@ -86,7 +87,7 @@ fn trim_summary<V: Trimmable>(t: &TrimOf<V>) -> (Value, String) {
     (j, s)
 }
 
-fn report_for<V: Trimmable>(
+fn report_for<V: Actuated>(
     v: &V,
     speed: f64,
     depth: f64,

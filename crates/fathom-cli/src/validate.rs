@@ -9,8 +9,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use fathom_model::Actuated;
 use fathom_model::fidelity::{Fit, Manoeuvre, ManoeuvreSpec, Plane, Response, fit, run_manoeuvre};
-use fathom_model::linearize::{LinearModel, TrimOf, Trimmable, linearize, trim};
+use fathom_model::linearize::{LinearModel, TrimOf, linearize, trim};
 use fathom_model::vehicles::VehicleVisitor;
 use fathom_model::{AnyVehicle, BuiltIn};
 use serde_json::json;
@@ -79,7 +80,7 @@ struct Case {
     response: Response,
 }
 
-fn cases_for<V: Trimmable>(
+fn cases_for<V: Actuated>(
     v: &V,
     args: &ValidateArgs,
     paper: impl Fn(&V, &TrimOf<V>, Plane) -> Vec<(&'static str, LinearModel)>,

@@ -3,8 +3,9 @@
 
 use nalgebra::DVector;
 
+use crate::Actuated;
 pub use crate::Plane;
-use crate::linearize::{LinearModel, TrimOf, Trimmable};
+use crate::linearize::{LinearModel, TrimOf};
 use crate::{Current, ModelError, StateVector};
 
 /// Index of the angle a zig-zag switches on (psi, or theta for diving) in the rigid-body state.
@@ -136,7 +137,7 @@ pub struct ManoeuvreSpec {
 /// # Method
 /// Nonlinear: RK4 with the command held over each step. Linear: RK4 on `A x + b delta` with
 /// the same step and the same held deflection, from `x = 0`.
-pub fn run_manoeuvre<V: Trimmable>(
+pub fn run_manoeuvre<V: Actuated>(
     vehicle: &V,
     trim: &TrimOf<V>,
     models: &[&LinearModel],

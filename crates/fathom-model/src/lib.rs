@@ -28,6 +28,7 @@
 //! # Ok::<(), fathom_model::ModelError>(())
 //! ```
 
+pub mod actuated;
 pub mod actuator;
 pub mod added_mass;
 pub mod coriolis;
@@ -48,6 +49,7 @@ pub mod state;
 pub mod vehicle;
 pub mod vehicles;
 
+pub use actuated::Actuated;
 pub use current::{Current, GaussMarkov};
 pub use error::ModelError;
 pub use integrators::{Dopri5, Integrator, Rk4, StepStats};

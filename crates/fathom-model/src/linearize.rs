@@ -12,112 +12,13 @@
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
-use crate::Plane;
-
-use crate::{Current, ModelError, StateVector, Vehicle};
+pub use crate::actuated::{SUBMERGED_TRIM, TrimLayout, TrimUnknown};
+use crate::{Actuated, Current, ModelError, Plane, StateVector, Vehicle};
 
 /// Names of the 12 rigid-body states, the rows and columns of `A`.
 pub const RIGID_BODY_STATES: [&str; 12] = [
     "u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi",
 ];
-
-/// One unknown of a trim: the propeller speed, a state component, or a plane input.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TrimUnknown {
-    /// The propeller (common shaft) speed.
-    Propeller,
-    /// The state component of this index.
-    State(usize),
-    /// The plane input (fin) of this index into [`Trimmable::FIN_NAMES`].
-    Input(usize),
-}
-
-/// What a vehicle's trim solves for: as many unknowns as equations, each equation an index
-/// of `x_dot` that must vanish.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TrimLayout {
-    /// The unknowns, the propeller first.
-    pub unknowns: &'static [TrimUnknown],
-    /// The components of `x_dot` that vanish at the trim.
-    pub equations: &'static [usize],
-}
-
-/// A submerged vehicle: `(n, w, theta, delta_s, v, phi, delta_r)` for
-/// `u_dot = w_dot = q_dot = z_dot = v_dot = p_dot = r_dot = 0`.
-pub const SUBMERGED_TRIM: TrimLayout = TrimLayout {
-    unknowns: &[
-        TrimUnknown::Propeller,
-        TrimUnknown::State(2),
-        TrimUnknown::State(10),
-        TrimUnknown::Input(1),
-        TrimUnknown::State(1),
-        TrimUnknown::State(9),
-        TrimUnknown::Input(0),
-    ],
-    equations: &[0, 2, 4, 8, 1, 3, 5],
-};
-
-/// A vehicle that can be trimmed and linearized: how its propeller and plane inputs are
-/// set.
-///
-/// A plane input is what a plane's controller drives: a fin deflection (rad) for the
-/// AUVs, the differential shaft speed (rad/s) for a vessel steered by its propellers.
-pub trait Trimmable: Vehicle {
-    /// Names of the plane inputs that make the columns of `B`.
-    const FIN_NAMES: &'static [&'static str];
-    /// Index (into [`Self::FIN_NAMES`]) of the steering input (the rudder).
-    const RUDDER: usize = 0;
-    /// Index of the diving input (the stern plane); none for a surface vessel.
-    const DIVING: Option<usize> = Some(1);
-    /// What the trim solves for.
-    const TRIM: TrimLayout = SUBMERGED_TRIM;
-
-    /// The input index that drives `plane`, if the vehicle has one.
-    fn input_of(plane: Plane) -> Option<usize> {
-        match plane {
-            Plane::Steering => Some(Self::RUDDER),
-            Plane::Diving => Self::DIVING,
-        }
-    }
-
-    /// The command channel that input `fin` sets outright (the fin's own command), or
-    /// none when the input is a combination of channels (a differential shaft speed), so a
-    /// schedule of those channels sets the rest of the combination.
-    fn input_channel(fin: usize) -> Option<usize> {
-        Some(fin)
-    }
-
-    /// The unit of the plane inputs: `rad` for fins (scenes may give their limits in
-    /// degrees), otherwise the SI unit (`rad/s` for a differential shaft speed).
-    const INPUT_UNIT: &'static str = "rad";
-
-    /// The limit of input `fin` a plane controller defaults to, where the vehicle's own
-    /// range is the natural one (a shaft speed); none for fins (scenes default to the seed
-    /// paper's 0.5 rad).
-    fn input_limit(&self, fin: usize) -> Option<f64> {
-        let _ = fin;
-        None
-    }
-
-    /// Largest propeller speed (rpm).
-    fn n_max_rpm(&self) -> f64;
-    /// Straight-ahead state at surge speed `u0` (m/s) and depth (m), level, fins at zero,
-    /// propeller at `n_rpm`, with commands that hold it there.
-    fn operating_point(&self, u0: f64, depth: f64, n_rpm: f64) -> (Self::State, Self::Command);
-    /// Set the propeller speed (rpm) in state and command alike.
-    fn set_propeller(&self, x: &mut Self::State, u: &mut Self::Command, n_rpm: f64);
-    /// Set input `fin` to `delta` in state and command alike, so actuators are at rest.
-    fn set_fin(&self, x: &mut Self::State, u: &mut Self::Command, fin: usize, delta: f64);
-    /// Command input `fin` to `delta`, leaving the actuator state to follow and the other
-    /// inputs as they are.
-    fn set_fin_command(&self, u: &mut Self::Command, fin: usize, delta: f64) {
-        u.as_mut_slice()[fin] = delta;
-    }
-    /// The input `fin` that acts on the vehicle (rad for a fin).
-    fn fin(&self, x: &Self::State, u: &Self::Command, fin: usize) -> f64;
-    /// The propeller speed (rpm).
-    fn propeller(&self, x: &Self::State, u: &Self::Command) -> f64;
-}
 
 /// Why a trim could not be found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -200,8 +101,8 @@ pub struct Trim<S, C> {
 /// The trim of a vehicle type.
 pub type TrimOf<V> = Trim<<V as Vehicle>::State, <V as Vehicle>::Command>;
 
-/// The state and command of the trim unknowns `z` (in [`Trimmable::TRIM`] order).
-fn trim_state<V: Trimmable>(
+/// The state and command of the trim unknowns `z` (in [`Actuated::TRIM`] order).
+fn trim_state<V: Actuated>(
     v: &V,
     speed: f64,
     depth: f64,
@@ -220,7 +121,7 @@ fn trim_state<V: Trimmable>(
 
 /// The unknowns as the operating point at propeller speed `n_rpm` has them: the first
 /// guess of the trim.
-fn initial_unknowns<V: Trimmable>(v: &V, speed: f64, depth: f64, n_rpm: f64) -> DVector<f64> {
+fn initial_unknowns<V: Actuated>(v: &V, speed: f64, depth: f64, n_rpm: f64) -> DVector<f64> {
     let (x, u) = v.operating_point(speed, depth, n_rpm);
     DVector::from_iterator(
         V::TRIM.unknowns.len(),
@@ -233,7 +134,7 @@ fn initial_unknowns<V: Trimmable>(v: &V, speed: f64, depth: f64, n_rpm: f64) -> 
 }
 
 /// The trim equations at `z`: the components [`TrimLayout::equations`] of `x_dot`.
-fn trim_residual<V: Trimmable>(
+fn trim_residual<V: Actuated>(
     v: &V,
     speed: f64,
     depth: f64,
@@ -251,7 +152,7 @@ fn trim_residual<V: Trimmable>(
 /// The propeller speed that balances the surge at the first guess of the other unknowns,
 /// by Illinois-style regula falsi on `(0, n_max]`; `SpeedUnreachable` when even `n_max`
 /// does not.
-fn bracket_propeller<V: Trimmable>(
+fn bracket_propeller<V: Actuated>(
     v: &V,
     speed: f64,
     depth: f64,
@@ -313,7 +214,7 @@ fn illinois<T, E>(
 }
 
 /// The speed the propeller limit reaches (bisection on `u_dot` at `n_max`), for the error.
-fn unreachable_speed<V: Trimmable>(v: &V, speed: f64, depth: f64) -> TrimError {
+fn unreachable_speed<V: Actuated>(v: &V, speed: f64, depth: f64) -> TrimError {
     let n_max = v.n_max_rpm();
     let (mut lo, mut hi) = (1e-3, speed);
     for _ in 0..200 {
@@ -335,7 +236,7 @@ fn unreachable_speed<V: Trimmable>(v: &V, speed: f64, depth: f64) -> TrimError {
 }
 
 /// Central-difference Jacobian of the trim equations at `z`.
-fn trim_jacobian<V: Trimmable>(
+fn trim_jacobian<V: Actuated>(
     v: &V,
     speed: f64,
     depth: f64,
@@ -364,7 +265,7 @@ fn trim_jacobian<V: Trimmable>(
 /// `damped`: each step halved until the merit `|r|^2` falls (the Newton direction descends
 /// it; least squares where the Jacobian is singular); undamped: full steps while the largest
 /// residual falls. Stops at round-off. Returns `(z, iterations)`.
-fn newton<V: Trimmable>(
+fn newton<V: Actuated>(
     v: &V,
     speed: f64,
     depth: f64,
@@ -425,7 +326,7 @@ fn newton<V: Trimmable>(
 /// `n` (a problem the propeller's saturation cannot flatten); `n` itself by regula falsi on
 /// the surge balance between `n0` (the level-flight speed) and the limit; then the whole
 /// system polished by damped Newton. Returns `(z, iterations)`.
-fn nested_trim<V: Trimmable>(
+fn nested_trim<V: Actuated>(
     v: &V,
     speed: f64,
     depth: f64,
@@ -470,7 +371,7 @@ fn nested_trim<V: Trimmable>(
 }
 
 /// The trim equation with the largest |x_dot| at `z`: (state index, |x_dot|).
-fn worst_equation<V: Trimmable>(
+fn worst_equation<V: Actuated>(
     v: &V,
     speed: f64,
     depth: f64,
@@ -492,7 +393,7 @@ fn worst_equation<V: Trimmable>(
 /// First the propeller speed that gives `u_dot = 0` with the rest of the operating point
 /// as a first guess, by regula falsi on `(0, n_max]` (a speed the limit cannot reach is
 /// [`TrimError::SpeedUnreachable`]); then a damped Newton iteration on the unknowns of the
-/// vehicle's [`Trimmable::TRIM`] (central-difference Jacobians; each step halved until the
+/// vehicle's [`Actuated::TRIM`] (central-difference Jacobians; each step halved until the
 /// largest residual falls). A submerged vehicle solves [`SUBMERGED_TRIM`]: `(n, w, theta,
 /// delta_s, v, phi, delta_r)` with `p = q = r = 0` and `psi = 0`; for the NPS AUV II
 /// (neutral, symmetric, no propeller torque) all but n stay at zero to round-off, the REMUS
@@ -500,7 +401,7 @@ fn worst_equation<V: Trimmable>(
 /// buoyancy flies nose up with the stern plane holding it. When the iteration stalls with
 /// a residual above 1e-8 there is no trim: [`TrimError::NoConvergence`] names the
 /// equation left unbalanced.
-pub fn trim<V: Trimmable>(v: &V, speed: f64, depth: f64) -> Result<TrimOf<V>, TrimError> {
+pub fn trim<V: Actuated>(v: &V, speed: f64, depth: f64) -> Result<TrimOf<V>, TrimError> {
     if speed.is_nan() || speed <= 0.0 {
         return Err(TrimError::NonPositiveSpeed {
             vehicle: V::NAME,
@@ -573,7 +474,7 @@ pub const REL_STEP: f64 = 1e-6;
 /// `df/dx_j = (f(x + h_j e_j) - f(x - h_j e_j)) / (2 h_j)`, the current zero; the fin columns
 /// perturb the actual fin deflection with the command moved along, so the actuator lag
 /// plays no part (as `reference/npsauv_linear.txt`).
-pub fn linearize<V: Trimmable>(v: &V, trim: &TrimOf<V>) -> Result<Linearization, ModelError> {
+pub fn linearize<V: Actuated>(v: &V, trim: &TrimOf<V>) -> Result<Linearization, ModelError> {
     let f = |x: &V::State, u: &V::Command| -> Result<SVector<f64, 12>, ModelError> {
         let xd = v.xdot(x, u, &Current::NONE)?;
         Ok(SVector::<f64, 12>::from_column_slice(&xd.as_slice()[..12]))

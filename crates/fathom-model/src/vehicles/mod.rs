@@ -1,7 +1,7 @@
 //! The vehicle models and their registry.
 //!
 //! Adding a vehicle is a file in this folder implementing [`Vehicle`](crate::Vehicle),
-//! [`Trimmable`](crate::linearize::Trimmable) and [`BuiltIn`], and one line in the
+//! [`Actuated`](crate::Actuated) and [`BuiltIn`], and one line in the
 //! `registry!` call below. Every other layer (scene names and their suggestions, the
 //! `--vehicle` values of every command, `eval` column layouts, `check-vehicle`, the hull,
 //! the perturbation, trim and linearization) learns the vehicle from those traits.

@@ -951,7 +951,7 @@ impl Vehicle for NpsAuv2 {
     }
 }
 
-impl crate::linearize::Trimmable for NpsAuv2 {
+impl crate::Actuated for NpsAuv2 {
     const FIN_NAMES: &'static [&'static str] = &["delta_r", "delta_s", "delta_bp", "delta_bs"];
 
     fn n_max_rpm(&self) -> f64 {
@@ -998,11 +998,11 @@ impl crate::BuiltIn for NpsAuv2 {
 
     /// The four fins as they act (saturated states) and the propeller (rpm).
     fn actuators(&self, x: &NpsAuv2State, u: &NpsAuv2Command, out: &mut [f64]) {
-        use crate::linearize::Trimmable;
+        use crate::Actuated;
         for (k, o) in out.iter_mut().enumerate().take(4) {
             *o = self.fin(x, u, k);
         }
-        out[4] = Trimmable::propeller(self, x, u);
+        out[4] = Actuated::propeller(self, x, u);
     }
 
     /// `eps_prop`: the propeller's `1e-10` guard in `prop = 0.012 n / (u + eps_prop)` set

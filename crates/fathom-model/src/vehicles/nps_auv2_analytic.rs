@@ -5,7 +5,8 @@
 
 use nalgebra::{DMatrix, DVector, Matrix6, SMatrix, SVector};
 
-use crate::linearize::{LinearModel, Linearization, Trimmable};
+use crate::Actuated;
+use crate::linearize::{LinearModel, Linearization};
 use crate::vehicles::nps_auv2::NpsAuv2;
 
 /// Dimensional linear hydrodynamic derivatives of the NPS AUV II at a forward speed.
@@ -197,9 +198,9 @@ impl NpsAuv2 {
             a,
             b: bfull,
             bn: SVector::zeros(),
-            fin_names: <NpsAuv2 as Trimmable>::FIN_NAMES,
-            rudder: <NpsAuv2 as Trimmable>::RUDDER,
-            stern_plane: <NpsAuv2 as Trimmable>::DIVING,
+            fin_names: <NpsAuv2 as Actuated>::FIN_NAMES,
+            rudder: <NpsAuv2 as Actuated>::RUDDER,
+            stern_plane: <NpsAuv2 as Actuated>::DIVING,
         }
     }
 

@@ -645,7 +645,7 @@ impl Vehicle for Otter {
 
 /// The steering input of the Otter: the differential shaft speed `dn = (n1 - n2) / 2`
 /// (rad/s), with the common speed `(n1 + n2) / 2` as its propeller.
-impl crate::linearize::Trimmable for Otter {
+impl crate::Actuated for Otter {
     const FIN_NAMES: &'static [&'static str] = &["dn"];
     const DIVING: Option<usize> = None;
     /// Surge, heave, pitch, roll, sway and yaw balanced by the common shaft speed, the

@@ -4,9 +4,10 @@
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
+use crate::Actuated;
 use crate::ModelError;
 use crate::hull::Hull;
-use crate::linearize::{LinearModel, Trimmable};
+use crate::linearize::LinearModel;
 
 /// Which physics a vehicle is built with: MSS as it is (the default, so results agree with
 /// the reference to round-off), every correction of `docs/MODEL.md`, or the named ones.
@@ -80,7 +81,7 @@ pub struct PaperModels {
 
 /// A vehicle of the registry: how it is built from parameters and which physics, and what
 /// the other layers need to know of it.
-pub trait BuiltIn: Trimmable + Clone + std::fmt::Debug + Into<super::AnyVehicle> + 'static {
+pub trait BuiltIn: Actuated + Clone + std::fmt::Debug + Into<super::AnyVehicle> + 'static {
     /// Its parameters (serde, so a scene's `[vehicle.params]` can override any by name).
     type Params: Serialize
         + DeserializeOwned
@@ -278,7 +279,7 @@ impl super::AnyVehicle {
         }
         self.visit(Names)
     }
-    /// The name of each plane's input ([`crate::linearize::Trimmable::FIN_NAMES`]); the
+    /// The name of each plane's input ([`crate::Actuated::FIN_NAMES`]); the
     /// plane's fin name where the vehicle has no input for it.
     pub fn input_names(&self) -> crate::PerPlane<&'static str> {
         struct Inputs;
@@ -307,7 +308,7 @@ impl super::AnyVehicle {
         }
         self.visit(Props)
     }
-    /// The unit of its plane inputs ([`crate::linearize::Trimmable::INPUT_UNIT`]).
+    /// The unit of its plane inputs ([`crate::Actuated::INPUT_UNIT`]).
     pub fn input_unit(&self) -> &'static str {
         struct Unit;
         impl VehicleVisitor for Unit {

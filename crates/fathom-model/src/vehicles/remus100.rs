@@ -567,7 +567,7 @@ impl Vehicle for Remus100 {
     }
 }
 
-impl crate::linearize::Trimmable for Remus100 {
+impl crate::Actuated for Remus100 {
     const FIN_NAMES: &'static [&'static str] = &["delta_r", "delta_s"];
 
     fn n_max_rpm(&self) -> f64 {
@@ -614,10 +614,10 @@ impl crate::BuiltIn for Remus100 {
     /// Rudder and stern plane as they act (saturated commands; no actuator states) and the
     /// propeller (rpm).
     fn actuators(&self, x: &Remus100State, u: &Remus100Command, out: &mut [f64]) {
-        use crate::linearize::Trimmable;
+        use crate::Actuated;
         out[0] = self.fin(x, u, 0);
         out[1] = self.fin(x, u, 1);
-        out[2] = Trimmable::propeller(self, x, u);
+        out[2] = Actuated::propeller(self, x, u);
     }
 
     /// `uniform_density`: one water density, 1026 kg/m^3 (MSS mixes 1025 and 1026).

@@ -3,9 +3,10 @@
 //! and its physics where MSS gives no numbers: the floating equilibrium, the shaft-speed
 //! limits, the corrections.
 
+use fathom_model::Actuated;
 use fathom_model::integrators::rk4_step;
 use fathom_model::kinematics::EulerTrig;
-use fathom_model::linearize::{Trimmable, trim};
+use fathom_model::linearize::trim;
 use fathom_model::vehicles::otter::{OtterCommand, OtterState};
 use fathom_model::{BuiltIn, Current, ModelError, Otter, OtterParams, Physics, Vehicle};
 

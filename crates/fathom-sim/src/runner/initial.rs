@@ -1,9 +1,9 @@
 //! The plant at t = 0: the linear plane state, or the nonlinear vehicle at its trimmed
 //! operating point with the scene's initial values, moving through the water.
 
+use fathom_model::Actuated;
 use fathom_model::current::CurrentFrame;
 use fathom_model::kinematics::EulerTrig;
-use fathom_model::linearize::Trimmable;
 use fathom_model::vehicles::VehicleVisitor;
 use fathom_model::{BuiltIn, PerPlane, Plane, StateVector};
 use nalgebra::Vector3;
@@ -82,7 +82,7 @@ fn nonlinear<V: BuiltIn>(
 
 /// The operating point at the initial speed and depth, the propeller at the plant's
 /// command, then every initial value the scene sets, by state name.
-fn initial_state<V: Trimmable>(vehicle: &V, plan: &Plan) -> (V::State, V::Command) {
+fn initial_state<V: Actuated>(vehicle: &V, plan: &Plan) -> (V::State, V::Command) {
     let init = &plan.initial;
     let n = plan.propeller_rpm;
     let (mut x, mut u) = vehicle.operating_point(

@@ -6,8 +6,8 @@
 use nalgebra::Vector6;
 
 use super::{FileCommand, FileState, FileVehicle, VehicleFile};
+use crate::Actuated;
 use crate::hull::{Hull, HullBox};
-use crate::linearize::Trimmable;
 use crate::{BuiltIn, ModelError, Physics};
 
 /// The shipped vehicle file, the default of `[vehicle] model = "file"`.
@@ -60,7 +60,7 @@ impl FileVehicle {
     }
 }
 
-impl Trimmable for FileVehicle {
+impl Actuated for FileVehicle {
     const FIN_NAMES: &'static [&'static str] = &["N", "Z"];
     const INPUT_UNIT: &'static str = "N, N m";
 
