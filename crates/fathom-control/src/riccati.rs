@@ -48,7 +48,10 @@ pub fn care(
         .complex_eigenvalues()
         .iter()
         .all(|e| e.re < 0.0);
-    if !p.iter().all(|v| v.is_finite()) || residual(&p) > 1e-9 || !stabilizing {
+    // Accepted at 1e-10, a decade inside the 1e-9 this solver promises: the rounding of
+    // `P G P` against a caller's `P B B^T P` moves a large P's residual across the promise
+    // (the property test found such a pair, kept in proptest-regressions/riccati.txt).
+    if !p.iter().all(|v| v.is_finite()) || residual(&p) > 1e-10 || !stabilizing {
         return Err(ControlError::NoRiccatiSolution {
             reason: "residual too large",
         });
