@@ -49,44 +49,44 @@ pub fn run(args: &CheckVehicleArgs) -> Result<(), Failure> {
             "margins": { "buoyancy": BUOYANCY_MARGIN, "inertia": INERTIA_MARGIN },
             "warnings": warnings,
         });
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&value).map_err(|e| Failure::run(anyhow::anyhow!(e)))?
-        );
+        )?;
         return Ok(());
     }
-    println!("hull: {}", hull_text(&hull));
+    outln!("hull: {}", hull_text(&hull))?;
     match mass.waterline {
-        Some(z) => println!(
+        Some(z) => outln!(
             "displaced volume     V      = {:.5} m^3 (below the waterline at rest, body z = {z:.4} m)",
             check.volume
-        ),
-        None => println!("displaced volume     V      = {:.5} m^3", check.volume),
+        )?,
+        None => outln!("displaced volume     V      = {:.5} m^3", check.volume)?,
     }
-    println!(
+    outln!(
         "buoyancy             rho g V = {:10.1} N    model B = {:10.1} N    ({:+.1} %)",
         check.geometric_buoyancy,
         check.model_buoyancy,
         100.0 * (check.geometric_buoyancy / check.model_buoyancy - 1.0)
-    );
+    )?;
     for (k, axis) in ["I_x", "I_y", "I_z"].iter().enumerate() {
-        println!(
+        outln!(
             "inertia (uniform, m = {:.1} kg) {axis} = {:10.2} kg m^2    model {:10.2} kg m^2    ({:+.1} %)",
             check.model_mass,
             check.geometric_inertia[k],
             check.model_inertia[k],
             100.0 * (check.geometric_inertia[k] / check.model_inertia[k] - 1.0)
-        );
+        )?;
     }
     for w in &warnings {
         eprintln!("warning: {w}");
     }
     if warnings.is_empty() {
-        println!(
+        outln!(
             "ok: within the margins (buoyancy {:.0} %, inertia {:.0} %)",
             100.0 * BUOYANCY_MARGIN,
             100.0 * INERTIA_MARGIN
-        );
+        )?;
     }
     Ok(())
 }

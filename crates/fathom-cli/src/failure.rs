@@ -32,3 +32,14 @@ impl Failure {
 pub fn bad_input(msg: impl Display) -> Failure {
     Failure::input(anyhow::anyhow!("{msg}"))
 }
+
+/// Write to standard output. A reader that stopped reading (`fathom scenes | head`) ends the
+/// output quietly, as command-line tools do, instead of a panic; any other write error is a
+/// failed command.
+pub fn out(text: std::fmt::Arguments) -> Result<(), Failure> {
+    use std::io::Write;
+    match std::io::stdout().lock().write_fmt(text) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure::run(e)),
+        _ => Ok(()),
+    }
+}

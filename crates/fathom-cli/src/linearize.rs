@@ -337,6 +337,6 @@ pub fn run(args: &LinearizeArgs) -> Result<(), Failure> {
     } else {
         r.to_text()
     };
-    print!("{out}");
+    out!("{out}")?;
     Ok(())
 }

@@ -2,6 +2,16 @@
 //!
 //! Exit codes: 0 success, 1 a run that failed, 2 bad input (arguments, files, values).
 
+/// `print!` to standard output through [`failure::out`], as a `Result`.
+macro_rules! out {
+    ($($arg:tt)*) => { $crate::failure::out(format_args!($($arg)*)) };
+}
+
+/// `println!` to standard output through [`failure::out`], as a `Result`.
+macro_rules! outln {
+    ($($arg:tt)*) => { $crate::failure::out(format_args!("{}\n", format_args!($($arg)*))) };
+}
+
 mod check_vehicle;
 mod eval;
 mod failure;

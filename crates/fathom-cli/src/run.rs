@@ -425,7 +425,7 @@ pub fn scenes(args: &ScenesArgs) -> Result<(), Failure> {
             Ok((_, s)) => s.description,
             Err(e) => format!("(does not parse: {})", e.error),
         };
-        println!("{:<48} {line}", f.display());
+        outln!("{:<48} {line}", f.display())?;
     }
     Ok(())
 }

@@ -526,7 +526,7 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         )
     };
     if !args.quiet {
-        println!("{}: {written}", scene.name);
+        outln!("{}: {written}", scene.name)?;
     }
     Ok(())
 }
@@ -715,11 +715,11 @@ pub fn merge(args: &MergeArgs) -> Result<(), Failure> {
     })
     .with_context(|| format!("writing into {}", args.output.display()))
     .map_err(Failure::run)?;
-    println!(
+    outln!(
         "merged {} shards, {} runs; wrote {}/results.csv, summary.csv and {plots} box plots",
         args.shards.len(),
         rows.len(),
         dir.display()
-    );
+    )?;
     Ok(())
 }

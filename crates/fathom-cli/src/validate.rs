@@ -379,7 +379,7 @@ pub fn run(args: &ValidateArgs) -> Result<(), Failure> {
         }
     }
     let cases = AnyVehicle::default_of(args.vehicle).visit(Cases(args))?;
-    print!("{}", table(&cases));
+    out!("{}", table(&cases))?;
     let mut outputs = OutputSet::new();
     if let Some(path) = &args.json {
         let text = serde_json::to_string_pretty(&to_json(args, &cases)).map_err(Failure::run)?;

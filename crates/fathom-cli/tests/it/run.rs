@@ -96,6 +96,25 @@ fn scenes_lists_the_shipped_scenes() {
     assert!(!text.contains("does not parse"), "{text}");
 }
 
+/// `fathom scenes | head`: a reader that stops reading ends the output quietly (exit 0),
+/// never a panic on the closed pipe (regression: it panicked "failed printing to stdout").
+#[test]
+fn a_closed_stdout_ends_the_output_without_a_panic() {
+    use std::process::Stdio;
+    let mut child = fathom()
+        .arg("scenes")
+        .current_dir(repo())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    drop(child.stdout.take()); // the reader is gone before the first line
+    let out = child.wait_with_output().expect("wait");
+    let err = stderr(&out);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(0), "{err}");
+}
+
 #[test]
 fn a_diverging_run_exits_1_and_keeps_a_partial_recording() {
     let dir = scratch("diverge");
