@@ -200,6 +200,20 @@ fn trimmed<V: BuiltIn>(
     }
 }
 
+/// The operating point of `scene`: `(speed, n_trim_rpm, propeller_rpm)`. `trim_n_rpm` is the
+/// trim's propeller speed when a trim was made; without one, the initial `u` stands in for
+/// the speed and `propeller_rpm` (else the initial `n_rpm`) for the trim's propeller.
+fn operating_point(scene: &Scene, trim_n_rpm: Option<f64>) -> (f64, f64, f64) {
+    let init = &scene.vehicle.initial;
+    let n_trim = trim_n_rpm
+        .or(scene.plant.propeller_rpm)
+        .or(init.n_rpm)
+        .unwrap_or(0.0);
+    // Without a speed, `trim_user` has checked that the initial `u` is given.
+    let speed = scene.plant.speed.or(init.u).unwrap_or(0.0);
+    (speed, n_trim, scene.plant.propeller_rpm.unwrap_or(n_trim))
+}
+
 impl Plan {
     /// Resolve `scene`; errors name the scene key they are about.
     pub fn resolve(scene: &Scene) -> Result<Self, SimError> {
@@ -214,18 +228,16 @@ impl Plan {
         checks::check_station(scene, &nominal)?;
         let trim = trimmed(scene, &nominal)?;
         let has_nominal = trim.is_some();
-        let init = &scene.vehicle.initial;
-        let (n_trim, planes) = trim.unwrap_or_else(|| {
-            let n = scene.plant.propeller_rpm.or(init.n_rpm).unwrap_or(0.0);
-            let none = models::NO_MODEL;
-            (
-                n,
-                PerPlane {
-                    steering: none,
-                    diving: none,
-                },
-            )
-        });
+        let (speed, n_trim_rpm, propeller_rpm) = operating_point(scene, trim.map(|t| t.0));
+        let none = models::NO_MODEL;
+        let planes = trim.map_or(
+            PerPlane {
+                steering: none,
+                diving: none,
+            },
+            |t| t.1,
+        );
+        let linear = (!nonlinear).then(|| scene.plant.plane.unwrap_or(Plane::Diving));
         let mut perturbation = BTreeMap::new();
         let simulated = match (nonlinear, uncertainty) {
             (true, Some(u)) => {
@@ -236,16 +248,13 @@ impl Plan {
             }
             _ => nominal.clone(),
         };
-        let truth = (!nonlinear).then(|| {
-            let plane = scene.plant.plane.unwrap_or(Plane::Diving);
-            match uncertainty {
-                Some(u) => {
-                    let (t, f) = perturb_plant(&planes[plane], plane, &u);
-                    perturbation = f;
-                    t
-                }
-                None => planes[plane],
+        let truth = linear.map(|plane| match uncertainty {
+            Some(u) => {
+                let (t, f) = perturb_plant(&planes[plane], plane, &u);
+                perturbation = f;
+                t
             }
+            None => planes[plane],
         });
         let limit = |plane: Plane| {
             V::input_of(plane)
@@ -255,13 +264,14 @@ impl Plan {
         let clock = Clock::new(&scene.simulation, scene.output.log_rate);
         let vehicle: AnyVehicle = simulated.into();
         let schedules = checks::schedules::<V>(scene)?;
-        check_contact(scene, &vehicle, &nominal.hull())?;
+        let hull = nominal.hull();
+        check_contact(scene, &vehicle, &hull)?;
         let input_limit = PerPlane {
             steering: limit(Plane::Steering),
             diving: limit(Plane::Diving),
         };
         let designs = controllers::design_all(scene, &planes, clock.control_period)?;
-        let hull_length = nominal.hull().length();
+        let hull_length = hull.length();
         let sets = scene
             .controllers
             .iter()
@@ -280,7 +290,7 @@ impl Plan {
             sets,
             stepper: Stepper::new(&scene.simulation)?,
             initial: Initial::from(&scene.vehicle.initial),
-            linear: (!nonlinear).then(|| scene.plant.plane.unwrap_or(Plane::Diving)),
+            linear,
             current: scene.environment.current,
             disturbance: scene
                 .environment
@@ -293,11 +303,10 @@ impl Plan {
             scene: scene.clone(),
             vehicle,
             clock,
-            // Checked by `trimmed`: without a speed, the initial `u` is given.
-            speed: scene.plant.speed.or(init.u).unwrap_or(0.0),
-            hull: nominal.hull(),
-            n_trim_rpm: n_trim,
-            propeller_rpm: scene.plant.propeller_rpm.unwrap_or(n_trim),
+            speed,
+            hull,
+            n_trim_rpm,
+            propeller_rpm,
             nominal: planes,
             has_nominal,
             truth,
@@ -324,12 +333,7 @@ impl Plan {
                     format!("this plan has no trim (no `[plant] speed`): {why}"),
                 ));
             }
-            let init = &self.scene.vehicle.initial;
-            self.speed = init.u.unwrap_or(self.speed);
-            if self.scene.plant.propeller_rpm.is_none() {
-                self.n_trim_rpm = init.n_rpm.unwrap_or(self.n_trim_rpm);
-                self.propeller_rpm = self.n_trim_rpm;
-            }
+            (self.speed, self.n_trim_rpm, self.propeller_rpm) = operating_point(&self.scene, None);
         }
         Ok(self)
     }
