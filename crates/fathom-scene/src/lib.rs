@@ -20,7 +20,6 @@ mod locate;
 mod schema;
 mod table;
 mod tagged;
-mod validate;
 
 pub use error::{SceneError, SourceLocation};
 pub use schema::*;
@@ -66,19 +65,20 @@ impl SceneSource {
     ) -> Result<Scene, SceneError> {
         self.refuse_non_finite("a scene")?;
         let mut raw: Scene = toml::from_str(&self.text).map_err(|e| self.toml_error(&e))?;
-        if let Some(b) = raw.world.as_mut().and_then(|w| w.seabed.as_mut())
-            && let Some(csv) = b.csv.clone()
-            && b.depths.is_empty()
-            && b.depth.is_none()
+        if let Some(SeabedShape::Grid(g)) = raw
+            .world
+            .as_mut()
+            .and_then(|w| w.seabed.as_mut())
+            .map(|b| &mut b.shape)
+            && let Some(csv) = &g.csv
         {
-            let path = self.path.parent().unwrap_or(Path::new("")).join(&csv);
+            let path = self.path.parent().unwrap_or(Path::new("")).join(csv);
             let key = "world.seabed.csv";
             let text = read(&path)
                 .map_err(|e| self.error_at(key, format!("cannot read {}: {e}", path.display())))?;
-            b.depths = parse_grid(&text).map_err(|(line, col, msg)| {
+            g.depths = parse_grid(&text).map_err(|(line, col, msg)| {
                 self.error_at(key, format!("{}:{line}:{col}: {msg}", path.display()))
             })?;
-            b.csv = None;
         }
         if let Some(file) = raw.vehicle.file.clone() {
             if raw.vehicle.model != fathom_model::VehicleKind::File {
@@ -99,7 +99,8 @@ impl SceneSource {
             })?;
             raw.vehicle.definition = Some(SceneSource::new(&path, text).vehicle_file()?);
         }
-        validate::validate(&raw).map_err(|(path, message)| self.error_at(&path, message))?;
+        raw.check()
+            .map_err(|(path, message)| self.error_at(&path, message))?;
         Ok(raw)
     }
 
@@ -159,15 +160,27 @@ impl SceneSource {
             None => message,
         };
         let mut span = e.span();
-        let mut key = span
-            .clone()
-            .and_then(|s| self.text.get(s).map(|k| k.trim().to_owned()));
+        // The key's whole path where the span is inside one, else the text it marks.
+        let mut key = span.clone().and_then(|s| {
+            locate::path_at(&self.text, s.start)
+                .or_else(|| self.text.get(s).map(|k| k.trim().to_owned()))
+        });
+        // An error a table read key by key raised about one of its keys ("`tune`: ..."):
+        // point at that key, named by its whole path, and say the rest.
+        let mut message = message;
+        if let (Some(s), Some((name, rest))) = (span.clone(), about_key(&message))
+            && let Some(at) = key_in_table(&self.text, s.start, name)
+        {
+            key = locate::path_at(&self.text, at.start).or(Some(name.to_owned()));
+            message = rest.to_owned();
+            span = Some(at);
+        }
         // A key the chosen kind does not have: point at the key, not at its table.
         if let (Some(s), Some(name)) = (span.clone(), unknown_field(&message))
             && let Some(at) = key_in_table(&self.text, s.start, name)
         {
+            key = locate::path_at(&self.text, at.start).or(Some(name.to_owned()));
             span = Some(at);
-            key = Some(name.to_owned());
         }
         SceneError::new(&self.path, &self.text, span, key, message)
     }
@@ -204,6 +217,12 @@ fn parse_grid(text: &str) -> Result<Vec<Vec<f64>>, (usize, usize, String)> {
 /// The `x` of serde's "unknown field `x`, ...".
 fn unknown_field(message: &str) -> Option<&str> {
     message.strip_prefix("unknown field `")?.split('`').next()
+}
+
+/// The `x` and the rest of "`x`: rest", an error about the key `x` of a table.
+fn about_key(message: &str) -> Option<(&str, &str)> {
+    let (name, rest) = message.strip_prefix('`')?.split_once("`: ")?;
+    (!name.is_empty() && !name.contains([' ', '`'])).then_some((name, rest))
 }
 
 /// The `x` of serde's "missing field `x`".
@@ -273,7 +292,7 @@ fn suggest(message: &str) -> Option<String> {
     candidates
         .iter()
         .map(|c| (strsim::levenshtein(got, c), *c))
-        .filter(|(d, c)| *d <= 3.max(c.len() / 3))
+        .filter(|(d, c)| *d <= 2.max(c.len() / 3))
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c.to_owned())
 }
@@ -349,7 +368,9 @@ max_range = 50.0
         let SensorKind::Sonar { beams, fov_deg } = sensor.kind else {
             panic!("a sonar");
         };
-        let tune = pid.tune.expect("tune");
+        let PidGainsSpec::Tuned(tune) = pid.gains else {
+            panic!("tuned gains");
+        };
         let cases: Vec<(&str, Vec<f64>)> = vec![
             ("`step`", vec![s.simulation.step]),
             ("`rtol`, `atol`", vec![s.simulation.rtol, s.simulation.atol]),
@@ -363,7 +384,7 @@ max_range = 50.0
                         .steering
                         .as_ref()
                         .expect("steering")
-                        .fin_max(),
+                        .input_max(),
                 ],
             ),
             ("`direction_deg`", vec![current.direction_deg]),
@@ -423,7 +444,7 @@ mod aliases {
         let limit = new.controllers[0]
             .diving
             .as_ref()
-            .map(ControllerSpec::fin_max);
+            .map(ControllerSpec::input_max);
         assert_eq!(limit, Some(0.3));
     }
 

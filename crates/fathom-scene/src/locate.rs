@@ -51,3 +51,53 @@ pub(crate) fn find(text: &str, path: &str) -> Option<Range<usize>> {
     }
     best
 }
+
+/// The dotted path (`controller[0].diving.tune`) of the key whose name or value holds the
+/// byte `offset`, the deepest one.
+pub(crate) fn path_at(text: &str, offset: usize) -> Option<String> {
+    let doc = DeTable::parse(text).ok()?;
+    let mut path = Vec::new();
+    table_path(doc.get_ref(), offset, &mut path).then(|| path.join("."))
+}
+
+/// Push onto `path` the segments down to the key at `offset` in `table`; `false` if none.
+fn table_path(table: &DeTable<'_>, offset: usize, path: &mut Vec<String>) -> bool {
+    for (key, value) in table.iter() {
+        let name = key.get_ref().as_ref();
+        if key.span().contains(&offset) {
+            path.push(name.to_owned());
+            return true;
+        }
+        path.push(name.to_owned());
+        if value_path(value, offset, path) {
+            return true;
+        }
+        path.pop();
+    }
+    false
+}
+
+/// The segments below a value down to the key at `offset`; a leaf value holding it ends
+/// the path at its key.
+fn value_path(value: &toml::Spanned<DeValue<'_>>, offset: usize, path: &mut Vec<String>) -> bool {
+    match value.get_ref() {
+        DeValue::Table(t) => table_path(t, offset, path) || value.span().contains(&offset),
+        DeValue::Array(items) => items.iter().enumerate().any(|(i, item)| {
+            let before = path.len();
+            if let Some(last) = path.last_mut() {
+                last.push_str(&format!("[{i}]"));
+            }
+            let found = value_path(item, offset, path)
+                || (!matches!(item.get_ref(), DeValue::Table(_)) && item.span().contains(&offset));
+            if !found {
+                path.truncate(before);
+                if let Some(last) = path.last_mut() {
+                    let cut = last.rfind('[').unwrap_or(last.len());
+                    last.truncate(cut);
+                }
+            }
+            found
+        }),
+        _ => value.span().contains(&offset),
+    }
+}

@@ -5,6 +5,8 @@
 
 use serde::de::{DeserializeOwned, Error};
 
+use crate::Given;
+
 /// A table being taken apart.
 pub(crate) struct Parts(pub toml::Table);
 
@@ -26,6 +28,39 @@ impl Parts {
                 .try_into()
                 .map_err(|e: toml::de::Error| E::custom(format!("`{key}`: {}", e.message()))),
             None => default().ok_or_else(|| E::custom(format!("missing field `{key}`"))),
+        }
+    }
+
+    /// Take out the optional key `key` (`None` when the table does not have it).
+    pub fn opt<T: DeserializeOwned, E: Error>(&mut self, key: &str) -> Result<Option<T>, E> {
+        self.take(key, || Some(None))
+    }
+
+    /// Take out a quantity given in SI units as `si` or in degrees as `deg` (at most one).
+    pub fn given<E: Error>(&mut self, si: &str, deg: &str) -> Result<Option<Given<f64>>, E> {
+        match (self.opt(si)?, self.opt(deg)?) {
+            (Some(_), Some(_)) => Err(E::custom(format!(
+                "`{deg}`: give `{si}` or `{deg}`, not both"
+            ))),
+            (Some(v), None) => Ok(Some(Given::Si(v))),
+            (None, Some(v)) => Ok(Some(Given::Deg(v))),
+            (None, None) => Ok(None),
+        }
+    }
+
+    /// The end of a table read key by key: a key left over is unknown, and the error lists
+    /// `keys` as serde's derived tables do (so the nearest is suggested and the key's line
+    /// found).
+    pub fn finish<E: Error>(self, keys: &[&str]) -> Result<(), E> {
+        match self.0.keys().next() {
+            None => Ok(()),
+            Some(k) => {
+                let list: Vec<String> = keys.iter().map(|k| format!("`{k}`")).collect();
+                Err(E::custom(match list.len() {
+                    1 => format!("unknown field `{k}`, expected {}", list[0]),
+                    _ => format!("unknown field `{k}`, expected one of {}", list.join(", ")),
+                }))
+            }
         }
     }
 

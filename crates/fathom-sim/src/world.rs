@@ -20,8 +20,8 @@
 //! cast rays through rapier's query pipeline at their own rates.
 
 use fathom_scene::{
-    CollisionAction, ContactSpec, ObstacleShape, ObstacleSpec, SeabedSpec, SensorKind, SensorSpec,
-    WorldSpec,
+    CollisionAction, ContactSpec, ObstacleShape, ObstacleSpec, SeabedShape, SeabedSpec, SensorKind,
+    SensorSpec, WorldSpec,
 };
 use parry3d_f64::glamx::{DQuat, EulerRot};
 use parry3d_f64::math::{Pose, Vector};
@@ -274,43 +274,41 @@ impl Builder {
     }
 
     /// A flat seabed (a half-space, drawn as a 2 km square) or a depth grid (a heightfield).
-    fn seabed(&mut self, b: &SeabedSpec) -> Result<(), SimError> {
-        if let Some(depth) = b.depth {
-            // Outward normal up (-z), through the point at the seabed depth.
-            let pose = Pose::from_translation(Vector::new(0.0, 0.0, depth));
-            let shape = SharedShape::new(HalfSpace::new(Vector::new(0.0, 0.0, -1.0)));
-            self.add("seabed", shape, pose, Bound::Flat(depth));
-            let h = 1000.0;
-            let square = vec![
-                [-h, -h, depth],
-                [h, -h, depth],
-                [h, h, depth],
-                [-h, h, depth],
-            ];
-            self.geometry
-                .meshes
-                .push(("seabed".into(), (square, vec![[0, 1, 2], [0, 2, 3]])));
-            return Ok(());
-        }
-        let dx =
-            b.dx.ok_or_else(|| world_err("world.seabed.dx".into(), "missing"))?;
-        let dy =
-            b.dy.ok_or_else(|| world_err("world.seabed.dy".into(), "missing"))?;
+    fn seabed(&mut self, b: &SeabedSpec) {
+        let g = match &b.shape {
+            SeabedShape::Grid(g) => g,
+            &SeabedShape::Flat { depth } => {
+                // Outward normal up (-z), through the point at the seabed depth.
+                let pose = Pose::from_translation(Vector::new(0.0, 0.0, depth));
+                let shape = SharedShape::new(HalfSpace::new(Vector::new(0.0, 0.0, -1.0)));
+                self.add("seabed", shape, pose, Bound::Flat(depth));
+                let h = 1000.0;
+                let square = vec![
+                    [-h, -h, depth],
+                    [h, -h, depth],
+                    [h, h, depth],
+                    [-h, h, depth],
+                ];
+                self.geometry
+                    .meshes
+                    .push(("seabed".into(), (square, vec![[0, 1, 2], [0, 2, 3]])));
+                return;
+            }
+        };
         let grid = Grid {
-            x0: b.x0,
-            y0: b.y0,
-            dx,
-            dy,
-            depths: b.depths.clone(),
+            x0: g.x0,
+            y0: g.y0,
+            dx: g.dx,
+            dy: g.dy,
+            depths: g.depths.clone(),
         }
-        .subdivided(b.subdivide);
+        .subdivided(g.subdivide);
         let (field, pose) = seabed_grid(&grid);
         let (v, t) = field.to_trimesh();
         self.geometry
             .meshes
             .push(("seabed".into(), mesh_of(&v, &t, &pose)));
         self.add("seabed", SharedShape::new(field), pose, Bound::Grid(grid));
-        Ok(())
     }
 
     /// An obstacle at its pose.
@@ -392,7 +390,7 @@ impl World {
     pub fn new(spec: &WorldSpec, hull: Vec<ConvexPolyhedron>) -> Result<Self, SimError> {
         let mut b = Builder::new();
         if let Some(seabed) = &spec.seabed {
-            b.seabed(seabed)?;
+            b.seabed(seabed);
         }
         for o in &spec.obstacles {
             b.obstacle(o);

@@ -2,7 +2,7 @@
 //! has, a thrust allocation for station keeping, command channels for the schedules.
 
 use fathom_model::BuiltIn;
-use fathom_scene::{Plane, PlantKind, Scene};
+use fathom_scene::{Plane, Scene};
 
 use super::scene_err;
 use crate::SimError;
@@ -71,10 +71,10 @@ pub(super) fn check_planes<V: BuiltIn>(scene: &Scene) -> Result<(), SimError> {
             let Some(spec) = set.plane(plane) else {
                 continue;
             };
-            let fins = spec.fins();
-            if V::INPUT_UNIT != "rad" && (fins.fin_max_deg.is_some() || fins.fin_rate_deg.is_some())
-            {
-                let key = if fins.fin_max_deg.is_some() {
+            let limits = spec.limits();
+            let in_degrees = limits.max.is_some_and(|m| m.in_degrees());
+            if V::INPUT_UNIT != "rad" && (in_degrees || limits.rate_deg.is_some()) {
+                let key = if in_degrees {
                     "fin_max_deg"
                 } else {
                     "fin_rate_deg"
@@ -102,9 +102,9 @@ pub(super) fn check_planes<V: BuiltIn>(scene: &Scene) -> Result<(), SimError> {
             }
         }
     }
-    let linear_plane = scene.plant.plane.unwrap_or(Plane::Diving);
-    if scene.plant.kind == PlantKind::Linear && missing(linear_plane) {
-        let plane = linear_plane;
+    if let Some(plane) = scene.plant.kind.linear_plane()
+        && missing(plane)
+    {
         return Err(scene_err(
             "plant.plane",
             format!("{} has no {plane} model (no {plane} input)", V::NAME),

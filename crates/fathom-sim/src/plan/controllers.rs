@@ -3,7 +3,7 @@
 
 use fathom_control::{Controller, Measurement, Pid, PidGains, Plant, SlidingSurface, Smc, UdeSmc};
 use fathom_model::{PerPlane, Plane};
-use fathom_scene::{ControllerSpec, OpenLoopSpec, PidSpec, Scene};
+use fathom_scene::{ControllerSpec, OpenLoopSpec, PidGainsSpec, PidSpec, Scene, SurfaceSpec};
 use nalgebra::RowVector3;
 
 use crate::SimError;
@@ -76,43 +76,33 @@ pub(super) fn design_all(
     Ok(all)
 }
 
-/// The sliding surface of a sliding-mode spec: given, or designed by LQR (the scene
-/// guarantees one of the two).
-fn surface(
-    key: &str,
-    given: Option<[f64; 3]>,
-    lqr: Option<[f64; 3]>,
-    nominal: &Plant,
-) -> Result<SlidingSurface, SimError> {
-    match (given, lqr) {
-        (Some(s), _) => {
+/// The sliding surface of a sliding-mode spec: given, or designed by LQR.
+fn surface(key: &str, spec: SurfaceSpec, nominal: &Plant) -> Result<SlidingSurface, SimError> {
+    match spec {
+        SurfaceSpec::Given(s) => {
             SlidingSurface::new(s, nominal).map_err(|e| ctrl_err(&format!("{key}.surface"), e))
         }
-        (None, Some(q)) => {
+        SurfaceSpec::Lqr(q) => {
             SlidingSurface::lqr(nominal, q).map_err(|e| ctrl_err(&format!("{key}.surface_lqr"), e))
         }
-        (None, None) => Err(SimError::Scene {
-            key: format!("{key}.kind"),
-            message: "needs surface or surface_lqr".into(),
-        }),
     }
 }
 
 /// PID gains: given, or designed by loop shaping on the nominal model the other
 /// controllers are designed on.
 fn pid_gains(spec: &PidSpec, nominal: &Plant) -> PidGains {
-    match spec.tune {
-        Some(t) => fathom_control::pid::tune(
+    match spec.gains {
+        PidGainsSpec::Tuned(t) => fathom_control::pid::tune(
             nominal,
             t.crossover,
             t.phase_margin_deg,
             t.integral_ratio,
             spec.derivative_filter,
         ),
-        None => PidGains {
-            kp: spec.kp.unwrap_or(0.0),
-            ki: spec.ki.unwrap_or(0.0),
-            kd: spec.kd.unwrap_or(0.0),
+        PidGainsSpec::Given { kp, ki, kd } => PidGains {
+            kp,
+            ki,
+            kd,
             derivative_filter: spec.derivative_filter,
         },
     }
@@ -127,14 +117,14 @@ fn design(
 ) -> Result<PlaneDesign, SimError> {
     let (design, surface) = match spec {
         ControllerSpec::UdeSmc(c) => {
-            let s = surface(key, c.surface, c.surface_lqr, nominal)?;
+            let s = surface(key, c.surface, nominal)?;
             let ude = UdeSmc::new(*nominal, s, c.k, c.tau, period)
                 .map_err(|e| ctrl_err(key, e))?
                 .with_paper_form(c.paper_form);
             (Design::UdeSmc(ude), Some(s.s))
         }
         ControllerSpec::Smc(c) => {
-            let s = surface(key, c.surface, c.surface_lqr, nominal)?;
+            let s = surface(key, c.surface, nominal)?;
             let smc = Smc::new(*nominal, s, c.k, c.rho, c.boundary_layer)
                 .map_err(|e| ctrl_err(key, e))?
                 .with_paper_form(c.paper_form);

@@ -21,7 +21,7 @@ use fathom_model::PerPlane;
 use fathom_model::hull::Hull;
 use fathom_model::vehicles::KindVisitor;
 pub use fathom_model::{AnyVehicle, BuiltIn};
-use fathom_scene::{CurrentSpec, InitialState, Plane, PlantKind, Scene, SimulationSpec};
+use fathom_scene::{CurrentSpec, InitialState, Plane, Scene, SimulationSpec};
 
 pub use controllers::PlaneDesign;
 pub use models::plant_of;
@@ -142,7 +142,7 @@ impl KindVisitor for Resolve<'_> {
 /// What uses a trim in `scene`, as the key that uses it and why, when the scene has no
 /// `[plant] speed` to trim at (given a speed, the trim is always made). `None`: nothing.
 fn trim_user(scene: &Scene) -> Option<(String, String)> {
-    if scene.plant.kind == PlantKind::Linear {
+    if scene.plant.kind.is_linear() {
         let why = "a linear plant is the linear model at the trim".to_owned();
         return Some(("plant.kind".into(), why));
     }
@@ -185,7 +185,7 @@ fn trimmed<V: BuiltIn>(
             None => Ok(None),
         };
     };
-    let nonlinear = scene.plant.kind == PlantKind::Nonlinear;
+    let nonlinear = !scene.plant.kind.is_linear();
     match models::models(nominal, speed, scene.plant.model) {
         Ok((n, steering, diving)) => Ok(Some((n, PerPlane { steering, diving }))),
         // Open-loop fins on the nonlinear vehicle need no trim when the propeller is given.
@@ -221,7 +221,7 @@ impl Plan {
     }
 
     fn resolve_for<V: BuiltIn>(scene: &Scene) -> Result<Self, SimError> {
-        let nonlinear = scene.plant.kind == PlantKind::Nonlinear;
+        let nonlinear = !scene.plant.kind.is_linear();
         checks::check_planes::<V>(scene)?;
         let uncertainty = scene.environment.uncertainty.filter(|u| u.percent > 0.0);
         let (params, nominal) = vehicle::nominal_of::<V>(&scene.vehicle)?;
@@ -237,7 +237,7 @@ impl Plan {
             },
             |t| t.1,
         );
-        let linear = (!nonlinear).then(|| scene.plant.plane.unwrap_or(Plane::Diving));
+        let linear = scene.plant.kind.linear_plane();
         let mut perturbation = BTreeMap::new();
         let simulated = match (nonlinear, uncertainty) {
             (true, Some(u)) => {

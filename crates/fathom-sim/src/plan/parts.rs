@@ -268,10 +268,10 @@ pub(super) fn set_plan(
         planes[plane] = Some(PlanePlan {
             design,
             limits: FinLimits {
-                max: spec.fin_max_or(input_limit[plane]),
+                max: spec.limits().max_or(input_limit[plane]),
                 rate: spec
-                    .fins()
-                    .fin_rate_deg
+                    .limits()
+                    .rate_deg
                     .map_or(f64::INFINITY, f64::to_radians),
             },
             reference: reference_source(reference, hull_length),
@@ -301,7 +301,7 @@ pub(super) fn set_plan(
 /// when the scene follows none (what a recording draws).
 pub(super) fn reference_path(scene: &Scene) -> Vec<[f64; 3]> {
     match &scene.reference.steering {
-        Some(Reference::Waypoints(r)) if scene.plant.kind != fathom_scene::PlantKind::Linear => {
+        Some(Reference::Waypoints(r)) if !scene.plant.kind.is_linear() => {
             let z = scene
                 .reference
                 .diving

@@ -101,14 +101,7 @@ fn altimeter(position: [f64; 3]) -> SensorSpec {
 fn flat_world(depth: f64, sensors: Vec<SensorSpec>) -> World {
     let spec = WorldSpec {
         seabed: Some(fathom_scene::SeabedSpec {
-            depth: Some(depth),
-            depths: vec![],
-            csv: None,
-            x0: 0.0,
-            y0: 0.0,
-            dx: None,
-            dy: None,
-            subdivide: 1,
+            shape: fathom_scene::SeabedShape::Flat { depth },
             contact: Default::default(),
         }),
         sensors,
