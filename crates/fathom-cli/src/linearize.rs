@@ -180,7 +180,7 @@ impl Report {
             "depth": self.depth,
             "trim": self.trim_json,
             "states": RIGID_BODY_STATES,
-            "fins": self.lin.fin_names,
+            "inputs": self.lin.input_names,
             "A": rows(&a),
             "B": rows(&self.lin.b),
             "bn": self.lin.bn.iter().copied().collect::<Vec<f64>>(),
@@ -244,8 +244,8 @@ impl Report {
             s,
             format!(
                 "B (12x{}): columns {}",
-                self.lin.fin_names.len(),
-                self.lin.fin_names.join(" ")
+                self.lin.input_names.len(),
+                self.lin.input_names.join(" ")
             ),
         );
         for (r, name) in RIGID_BODY_STATES.iter().enumerate() {

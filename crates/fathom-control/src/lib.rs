@@ -6,7 +6,7 @@
 //! The crate knows nothing of vehicles: a [`Plant`] is `x_dot = A x + b u`, `y = c^T x`.
 //! Controllers run at a fixed control period `T` with zero-order hold: each [`Controller`]
 //! is asked once per period for a command, then told the command that was actually applied
-//! after the fin limits ([`FinLimits`]).
+//! after the fin limits ([`InputLimits`]).
 //!
 //! ```
 //! use fathom_control::{Plant, SlidingSurface};
@@ -87,14 +87,14 @@ pub struct ControllerSignals {
 
 /// Magnitude and rate limits of a fin, applied to every controller's output.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct FinLimits {
+pub struct InputLimits {
     /// Largest deflection (rad); the paper's runs use 0.5.
     pub max: f64,
     /// Largest rate (rad/s); infinite for none.
     pub rate: f64,
 }
 
-impl FinLimits {
+impl InputLimits {
     /// Limit a command given the previously applied deflection over one period `dt` (s).
     pub fn apply(&self, command: f64, previous: f64, dt: f64) -> f64 {
         let step = self.rate * dt;

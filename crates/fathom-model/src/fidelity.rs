@@ -175,8 +175,8 @@ pub fn run_manoeuvre<V: Actuated>(
             }
             m => m.open_loop(t, spec.amplitude),
         };
-        vehicle.set_fin_command(&mut command, fin_index, delta_c);
-        let delta = vehicle.fin(&x, &command, fin_index);
+        vehicle.set_input_command(&mut command, fin_index, delta_c);
+        let delta = vehicle.input(&x, &command, fin_index);
         resp.t.push(t);
         resp.fin.push(delta);
         resp.nonlinear.push(x.as_slice()[out] - base);

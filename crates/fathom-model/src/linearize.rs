@@ -26,15 +26,17 @@ pub const RIGID_BODY_STATES: [&str; 12] = [
 pub enum TrimError {
     /// The speed needs more propeller than the vehicle has.
     #[error(
-        "{vehicle} cannot reach {speed} m/s: at the propeller limit of {n_max_rpm} rpm it settles at {top_speed:.4} m/s"
+        "{vehicle} cannot reach {speed} m/s: at the thrust limit of {thrust_max} {unit} it settles at {top_speed:.4} m/s"
     )]
     SpeedUnreachable {
         /// Vehicle name.
         vehicle: &'static str,
         /// Requested speed (m/s).
         speed: f64,
-        /// Propeller limit (rpm).
-        n_max_rpm: f64,
+        /// The thrust channel's limit, in `unit`.
+        thrust_max: f64,
+        /// The thrust channel's unit ([`crate::Actuated::THRUST_UNIT`]).
+        unit: &'static str,
         /// The speed at which the limit propeller balances the drag (m/s).
         top_speed: f64,
     },
@@ -111,9 +113,9 @@ fn trim_state<V: Actuated>(
     let (mut x, mut u) = v.operating_point(speed, depth, z[0]);
     for (k, unknown) in V::TRIM.unknowns.iter().enumerate() {
         match *unknown {
-            TrimUnknown::Propeller => v.set_propeller(&mut x, &mut u, z[k]),
+            TrimUnknown::Thrust => v.set_thrust(&mut x, &mut u, z[k]),
             TrimUnknown::State(i) => x.as_mut_slice()[i] = z[k],
-            TrimUnknown::Input(f) => v.set_fin(&mut x, &mut u, f, z[k]),
+            TrimUnknown::Input(f) => v.set_input(&mut x, &mut u, f, z[k]),
         }
     }
     (x, u)
@@ -126,9 +128,9 @@ fn initial_unknowns<V: Actuated>(v: &V, speed: f64, depth: f64, n_rpm: f64) -> D
     DVector::from_iterator(
         V::TRIM.unknowns.len(),
         V::TRIM.unknowns.iter().map(|unknown| match *unknown {
-            TrimUnknown::Propeller => n_rpm,
+            TrimUnknown::Thrust => n_rpm,
             TrimUnknown::State(i) => x.as_slice()[i],
-            TrimUnknown::Input(f) => v.fin(&x, &u, f),
+            TrimUnknown::Input(f) => v.input(&x, &u, f),
         }),
     )
 }
@@ -157,7 +159,7 @@ fn bracket_propeller<V: Actuated>(
     speed: f64,
     depth: f64,
 ) -> Result<DVector<f64>, TrimError> {
-    let n_max = v.n_max_rpm();
+    let n_max = v.thrust_max();
     let at = |n: f64| -> Result<(DVector<f64>, f64), ModelError> {
         let mut z = initial_unknowns(v, speed, depth, n);
         z[0] = n;
@@ -213,9 +215,9 @@ fn illinois<T, E>(
     Ok(last)
 }
 
-/// The speed the propeller limit reaches (bisection on `u_dot` at `n_max`), for the error.
+/// The speed the thrust limit reaches (bisection on `u_dot` at `n_max`), for the error.
 fn unreachable_speed<V: Actuated>(v: &V, speed: f64, depth: f64) -> TrimError {
-    let n_max = v.n_max_rpm();
+    let n_max = v.thrust_max();
     let (mut lo, mut hi) = (1e-3, speed);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
@@ -230,7 +232,8 @@ fn unreachable_speed<V: Actuated>(v: &V, speed: f64, depth: f64) -> TrimError {
     TrimError::SpeedUnreachable {
         vehicle: V::NAME,
         speed,
-        n_max_rpm: n_max,
+        thrust_max: n_max,
+        unit: V::THRUST_UNIT,
         top_speed: 0.5 * (lo + hi),
     }
 }
@@ -245,7 +248,7 @@ fn trim_jacobian<V: Actuated>(
     let n = z.len();
     let mut jac = DMatrix::zeros(V::TRIM.equations.len(), n);
     let scale = |k: usize| match V::TRIM.unknowns[k] {
-        TrimUnknown::Propeller => v.n_max_rpm(),
+        TrimUnknown::Thrust => v.thrust_max(),
         TrimUnknown::State(i) if i < 3 => speed,
         _ => 1.0,
     };
@@ -332,7 +335,7 @@ fn nested_trim<V: Actuated>(
     depth: f64,
     z0: DVector<f64>,
 ) -> Result<(DVector<f64>, usize), TrimError> {
-    let n_max = v.n_max_rpm();
+    let n_max = v.thrust_max();
     let mut warm = z0.clone();
     let total = std::cell::Cell::new(0);
     let mut at = |n: f64| -> Result<(DVector<f64>, f64), ModelError> {
@@ -430,13 +433,13 @@ pub fn trim<V: Actuated>(v: &V, speed: f64, depth: f64) -> Result<TrimOf<V>, Tri
     Ok(Trim {
         speed,
         depth,
-        n_rpm: v.propeller(&x, &u),
+        n_rpm: v.thrust(&x, &u),
         w: xs[2],
         theta: xs[10],
-        delta_s: V::DIVING.map_or(0.0, |f| v.fin(&x, &u, f)),
+        delta_s: V::DIVING.map_or(0.0, |f| v.input(&x, &u, f)),
         v: xs[1],
         phi: xs[9],
-        delta_r: v.fin(&x, &u, V::RUDDER),
+        delta_r: v.input(&x, &u, V::RUDDER),
         x,
         u,
         residual,
@@ -453,12 +456,12 @@ pub struct Linearization {
     pub speed: f64,
     /// `A = d x_dot / d x`, 12x12, order [`RIGID_BODY_STATES`].
     pub a: SMatrix<f64, 12, 12>,
-    /// `B = d x_dot / d delta`, 12 x (number of fins), columns `fin_names`.
+    /// `B = d x_dot / d delta`, 12 x (number of fins), columns `input_names`.
     pub b: DMatrix<f64>,
     /// `d x_dot / d n` (per rpm).
     pub bn: SVector<f64, 12>,
     /// Names of the columns of `B`.
-    pub fin_names: &'static [&'static str],
+    pub input_names: &'static [&'static str],
     /// The column of `B` that steers.
     pub rudder: usize,
     /// The column of `B` that dives; none for a surface vessel.
@@ -489,21 +492,21 @@ pub fn linearize<V: Actuated>(v: &V, trim: &TrimOf<V>) -> Result<Linearization, 
         xm.as_mut_slice()[j] = xj - h;
         a.set_column(j, &((f(&xp, &u0)? - f(&xm, &u0)?) / (2.0 * h)));
     }
-    let mut b = DMatrix::zeros(12, V::FIN_NAMES.len());
-    for k in 0..V::FIN_NAMES.len() {
-        let d0 = v.fin(&x0, &u0, k);
+    let mut b = DMatrix::zeros(12, V::INPUT_NAMES.len());
+    for k in 0..V::INPUT_NAMES.len() {
+        let d0 = v.input(&x0, &u0, k);
         let h = REL_STEP * d0.abs().max(1.0);
         let (mut xp, mut up, mut xm, mut um) = (x0, u0, x0, u0);
-        v.set_fin(&mut xp, &mut up, k, d0 + h);
-        v.set_fin(&mut xm, &mut um, k, d0 - h);
+        v.set_input(&mut xp, &mut up, k, d0 + h);
+        v.set_input(&mut xm, &mut um, k, d0 - h);
         let col = (f(&xp, &up)? - f(&xm, &um)?) / (2.0 * h);
         b.set_column(k, &DVector::from_column_slice(col.as_slice()));
     }
-    let n0 = v.propeller(&x0, &u0);
+    let n0 = v.thrust(&x0, &u0);
     let h = REL_STEP * n0.abs().max(1.0);
     let (mut xp, mut up, mut xm, mut um) = (x0, u0, x0, u0);
-    v.set_propeller(&mut xp, &mut up, n0 + h);
-    v.set_propeller(&mut xm, &mut um, n0 - h);
+    v.set_thrust(&mut xp, &mut up, n0 + h);
+    v.set_thrust(&mut xm, &mut um, n0 - h);
     let bn = (f(&xp, &up)? - f(&xm, &um)?) / (2.0 * h);
     Ok(Linearization {
         vehicle: V::NAME,
@@ -511,7 +514,7 @@ pub fn linearize<V: Actuated>(v: &V, trim: &TrimOf<V>) -> Result<Linearization, 
         a,
         b,
         bn,
-        fin_names: V::FIN_NAMES,
+        input_names: V::INPUT_NAMES,
         rudder: V::RUDDER,
         stern_plane: V::DIVING,
     })
@@ -585,7 +588,7 @@ impl Linearization {
         let c = DVector::from_fn(n, |i, _| if i == output { 1.0 } else { 0.0 });
         LinearModel {
             states: states.iter().map(|&i| RIGID_BODY_STATES[i]).collect(),
-            input: self.fin_names[fin],
+            input: self.input_names[fin],
             output: RIGID_BODY_STATES[states[output]],
             a,
             b,

@@ -195,7 +195,7 @@ impl<'py> VehicleVisitor for TrimAndLinearize<'py> {
         let lin = linearize(v, &t).map_err(|e| value_error(e.to_string()))?;
         d.set_item("speed", lin.speed)?;
         d.set_item("states", PyList::new(py, RIGID_BODY_STATES)?)?;
-        d.set_item("inputs", PyList::new(py, lin.fin_names)?)?;
+        d.set_item("inputs", PyList::new(py, lin.input_names)?)?;
         d.set_item("A", matrix(py, &lin.a))?;
         d.set_item("B", matrix(py, &lin.b))?;
         d.set_item("b_n", vector(py, lin.bn.as_slice()))?;

@@ -44,7 +44,7 @@ fn linearize_json_has_the_documented_keys_and_the_reference_values() {
         "B[5][0] {b50}"
     );
     assert_eq!(j["states"][11], "psi");
-    assert_eq!(j["fins"][1], "delta_s");
+    assert_eq!(j["inputs"][1], "delta_s");
     for plane in ["steering", "diving"] {
         let m = &j[plane];
         assert_eq!(

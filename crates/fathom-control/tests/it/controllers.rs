@@ -3,8 +3,8 @@
 //! matched disturbance, and the stability of the paper's gain sets.
 
 use fathom_control::{
-    Controller, DivingPrefilter, FinLimits, Measurement, Pid, PidGains, Plant, SlidingSurface, Smc,
-    UdeSmc,
+    Controller, DivingPrefilter, InputLimits, Measurement, Pid, PidGains, Plant, SlidingSurface,
+    Smc, UdeSmc,
 };
 use nalgebra::{DMatrix, Vector3};
 
@@ -24,7 +24,7 @@ fn run_diving(
 ) -> (Vec<(f64, f64, f64)>, Vector3<f64>) {
     let mut x = Vector3::zeros();
     let mut pre = DivingPrefilter::new(0.25, 0.0, 1.2);
-    let limits = FinLimits {
+    let limits = InputLimits {
         max: limit,
         rate: f64::INFINITY,
     };

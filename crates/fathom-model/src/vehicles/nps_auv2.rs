@@ -952,9 +952,9 @@ impl Vehicle for NpsAuv2 {
 }
 
 impl crate::Actuated for NpsAuv2 {
-    const FIN_NAMES: &'static [&'static str] = &["delta_r", "delta_s", "delta_bp", "delta_bs"];
+    const INPUT_NAMES: &'static [&'static str] = &["delta_r", "delta_s", "delta_bp", "delta_bs"];
 
-    fn n_max_rpm(&self) -> f64 {
+    fn thrust_max(&self) -> f64 {
         self.params.n_max_rpm
     }
 
@@ -966,21 +966,21 @@ impl crate::Actuated for NpsAuv2 {
         (x, NpsAuv2::command_hold(&x))
     }
 
-    fn set_propeller(&self, x: &mut NpsAuv2State, u: &mut NpsAuv2Command, n_rpm: f64) {
+    fn set_thrust(&self, x: &mut NpsAuv2State, u: &mut NpsAuv2Command, n_rpm: f64) {
         x[16] = n_rpm;
         u[4] = n_rpm;
     }
 
-    fn set_fin(&self, x: &mut NpsAuv2State, u: &mut NpsAuv2Command, fin: usize, delta: f64) {
+    fn set_input(&self, x: &mut NpsAuv2State, u: &mut NpsAuv2Command, fin: usize, delta: f64) {
         x[ACTUATOR_OFFSET + fin] = delta;
         u[fin] = delta;
     }
 
-    fn fin(&self, x: &NpsAuv2State, _u: &NpsAuv2Command, fin: usize) -> f64 {
+    fn input(&self, x: &NpsAuv2State, _u: &NpsAuv2Command, fin: usize) -> f64 {
         x[ACTUATOR_OFFSET + fin]
     }
 
-    fn propeller(&self, x: &NpsAuv2State, _u: &NpsAuv2Command) -> f64 {
+    fn thrust(&self, x: &NpsAuv2State, _u: &NpsAuv2Command) -> f64 {
         x[16]
     }
 }
@@ -1000,9 +1000,9 @@ impl crate::BuiltIn for NpsAuv2 {
     fn actuators(&self, x: &NpsAuv2State, u: &NpsAuv2Command, out: &mut [f64]) {
         use crate::Actuated;
         for (k, o) in out.iter_mut().enumerate().take(4) {
-            *o = self.fin(x, u, k);
+            *o = self.input(x, u, k);
         }
-        out[4] = Actuated::propeller(self, x, u);
+        out[4] = Actuated::thrust(self, x, u);
     }
 
     /// `eps_prop`: the propeller's `1e-10` guard in `prop = 0.012 n / (u + eps_prop)` set

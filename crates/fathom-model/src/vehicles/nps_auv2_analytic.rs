@@ -198,7 +198,7 @@ impl NpsAuv2 {
             a,
             b: bfull,
             bn: SVector::zeros(),
-            fin_names: <NpsAuv2 as Actuated>::FIN_NAMES,
+            input_names: <NpsAuv2 as Actuated>::INPUT_NAMES,
             rudder: <NpsAuv2 as Actuated>::RUDDER,
             stern_plane: <NpsAuv2 as Actuated>::DIVING,
         }

@@ -646,13 +646,13 @@ impl Vehicle for Otter {
 /// The steering input of the Otter: the differential shaft speed `dn = (n1 - n2) / 2`
 /// (rad/s), with the common speed `(n1 + n2) / 2` as its propeller.
 impl crate::Actuated for Otter {
-    const FIN_NAMES: &'static [&'static str] = &["dn"];
+    const INPUT_NAMES: &'static [&'static str] = &["dn"];
     const DIVING: Option<usize> = None;
     /// Surge, heave, pitch, roll, sway and yaw balanced by the common shaft speed, the
     /// heave, pitch and roll of the floating hull, the sway velocity and `dn`.
     const TRIM: TrimLayout = TrimLayout {
         unknowns: &[
-            TrimUnknown::Propeller,
+            TrimUnknown::Thrust,
             TrimUnknown::State(8),
             TrimUnknown::State(10),
             TrimUnknown::State(9),
@@ -674,7 +674,7 @@ impl crate::Actuated for Otter {
         None
     }
 
-    fn n_max_rpm(&self) -> f64 {
+    fn thrust_max(&self) -> f64 {
         self.n_max / RAD_S_PER_RPM
     }
 
@@ -691,29 +691,29 @@ impl crate::Actuated for Otter {
         (x, OtterCommand::new(n, n))
     }
 
-    fn set_propeller(&self, _x: &mut OtterState, u: &mut OtterCommand, n_rpm: f64) {
+    fn set_thrust(&self, _x: &mut OtterState, u: &mut OtterCommand, n_rpm: f64) {
         let dn = (u[0] - u[1]) / 2.0;
         let n = n_rpm * RAD_S_PER_RPM;
         u[0] = n + dn;
         u[1] = n - dn;
     }
 
-    fn set_fin(&self, _x: &mut OtterState, u: &mut OtterCommand, _fin: usize, dn: f64) {
+    fn set_input(&self, _x: &mut OtterState, u: &mut OtterCommand, _fin: usize, dn: f64) {
         let n = (u[0] + u[1]) / 2.0;
         u[0] = n + dn;
         u[1] = n - dn;
     }
 
-    fn set_fin_command(&self, u: &mut OtterCommand, fin: usize, dn: f64) {
+    fn set_input_command(&self, u: &mut OtterCommand, fin: usize, dn: f64) {
         let mut x = OtterState::zeros();
-        self.set_fin(&mut x, u, fin, dn);
+        self.set_input(&mut x, u, fin, dn);
     }
 
-    fn fin(&self, _x: &OtterState, u: &OtterCommand, _fin: usize) -> f64 {
+    fn input(&self, _x: &OtterState, u: &OtterCommand, _fin: usize) -> f64 {
         (u[0] - u[1]) / 2.0
     }
 
-    fn propeller(&self, _x: &OtterState, u: &OtterCommand) -> f64 {
+    fn thrust(&self, _x: &OtterState, u: &OtterCommand) -> f64 {
         (u[0] + u[1]) / 2.0 / RAD_S_PER_RPM
     }
 }

@@ -279,7 +279,7 @@ impl super::AnyVehicle {
         }
         self.visit(Names)
     }
-    /// The name of each plane's input ([`crate::Actuated::FIN_NAMES`]); the
+    /// The name of each plane's input ([`crate::Actuated::INPUT_NAMES`]); the
     /// plane's fin name where the vehicle has no input for it.
     pub fn input_names(&self) -> crate::PerPlane<&'static str> {
         struct Inputs;
@@ -287,7 +287,7 @@ impl super::AnyVehicle {
             type Output = crate::PerPlane<&'static str>;
             fn visit<V: BuiltIn>(self, _v: &V) -> Self::Output {
                 let name = |plane: crate::Plane| {
-                    V::input_of(plane).map_or(plane.fin_name(), |i| V::FIN_NAMES[i])
+                    V::input_of(plane).map_or(plane.fin_name(), |i| V::INPUT_NAMES[i])
                 };
                 crate::PerPlane {
                     steering: name(crate::Plane::Steering),

@@ -568,9 +568,9 @@ impl Vehicle for Remus100 {
 }
 
 impl crate::Actuated for Remus100 {
-    const FIN_NAMES: &'static [&'static str] = &["delta_r", "delta_s"];
+    const INPUT_NAMES: &'static [&'static str] = &["delta_r", "delta_s"];
 
-    fn n_max_rpm(&self) -> f64 {
+    fn thrust_max(&self) -> f64 {
         self.params.n_max_rpm
     }
 
@@ -581,19 +581,19 @@ impl crate::Actuated for Remus100 {
         (x, Remus100Command::new(0.0, 0.0, n_rpm))
     }
 
-    fn set_propeller(&self, _x: &mut Remus100State, u: &mut Remus100Command, n_rpm: f64) {
+    fn set_thrust(&self, _x: &mut Remus100State, u: &mut Remus100Command, n_rpm: f64) {
         u[2] = n_rpm;
     }
 
-    fn set_fin(&self, _x: &mut Remus100State, u: &mut Remus100Command, fin: usize, delta: f64) {
+    fn set_input(&self, _x: &mut Remus100State, u: &mut Remus100Command, fin: usize, delta: f64) {
         u[fin] = delta;
     }
 
-    fn fin(&self, _x: &Remus100State, u: &Remus100Command, fin: usize) -> f64 {
+    fn input(&self, _x: &Remus100State, u: &Remus100Command, fin: usize) -> f64 {
         sat(u[fin], self.params.delta_max)
     }
 
-    fn propeller(&self, _x: &Remus100State, u: &Remus100Command) -> f64 {
+    fn thrust(&self, _x: &Remus100State, u: &Remus100Command) -> f64 {
         u[2]
     }
 }
@@ -615,9 +615,9 @@ impl crate::BuiltIn for Remus100 {
     /// propeller (rpm).
     fn actuators(&self, x: &Remus100State, u: &Remus100Command, out: &mut [f64]) {
         use crate::Actuated;
-        out[0] = self.fin(x, u, 0);
-        out[1] = self.fin(x, u, 1);
-        out[2] = Actuated::propeller(self, x, u);
+        out[0] = self.input(x, u, 0);
+        out[1] = self.input(x, u, 1);
+        out[2] = Actuated::thrust(self, x, u);
     }
 
     /// `uniform_density`: one water density, 1026 kg/m^3 (MSS mixes 1025 and 1026).

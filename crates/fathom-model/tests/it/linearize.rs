@@ -194,12 +194,14 @@ fn trim_refuses_a_speed_beyond_the_propeller_limit() {
     match trim(&auv, 2.0, 10.0) {
         Err(TrimError::SpeedUnreachable {
             top_speed,
-            n_max_rpm,
+            thrust_max,
+            unit,
             ..
         }) => {
             // prop = 1 at 1500 rpm: u = 0.012 * 1500 * 2 pi / 60 = 1.885 m/s.
             assert!((top_speed - 1.884956).abs() < 1e-3, "top speed {top_speed}");
-            assert!((n_max_rpm - 1500.0).abs() < 1e-12);
+            assert!((thrust_max - 1500.0).abs() < 1e-12);
+            assert_eq!(unit, "rpm");
         }
         other => panic!("expected SpeedUnreachable, got {other:?}"),
     }

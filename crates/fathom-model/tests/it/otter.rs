@@ -188,7 +188,7 @@ fn otter_trims_for_a_straight_course_on_the_common_shaft_speed() {
     let t = trim(&vessel, 1.5, 0.0).expect("a straight course at 1.5 m/s");
     assert!(t.residual <= 1e-8, "{}", t.residual);
     let (_, n_max) = vessel.shaft_limits();
-    let n = vessel.propeller(&t.x, &t.u) * std::f64::consts::PI / 30.0;
+    let n = fathom_model::Actuated::thrust(&vessel, &t.x, &t.u) * std::f64::consts::PI / 30.0;
     assert!(n > 0.0 && n < n_max, "common shaft speed {n} rad/s");
     // Symmetric payload (y_p = 0): no differential thrust, no sway.
     assert!(t.delta_r.abs() < 1e-9 && t.v.abs() < 1e-9, "{t:?}");

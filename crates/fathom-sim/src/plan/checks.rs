@@ -84,7 +84,7 @@ pub(super) fn check_planes<V: BuiltIn>(scene: &Scene) -> Result<(), SimError> {
                     format!(
                         "{}'s {plane} input {} is in {}, not an angle: give `input_max` in {}",
                         V::NAME,
-                        V::FIN_NAMES[V::input_of(plane).unwrap_or(0)],
+                        V::INPUT_NAMES[V::input_of(plane).unwrap_or(0)],
                         V::INPUT_UNIT,
                         V::INPUT_UNIT
                     ),
@@ -96,7 +96,7 @@ pub(super) fn check_planes<V: BuiltIn>(scene: &Scene) -> Result<(), SimError> {
                     format!(
                         "{} has no {plane} input (it has: {}); remove this controller",
                         V::NAME,
-                        V::FIN_NAMES.join(", ")
+                        V::INPUT_NAMES.join(", ")
                     ),
                 ));
             }

@@ -1,7 +1,7 @@
 //! The resolved parts a run is built from: every default decided, angles in radians. The
 //! runner reads these, never the scene's tables.
 
-use fathom_control::FinLimits;
+use fathom_control::InputLimits;
 use fathom_model::integrators::{Dopri5, Rk4};
 use fathom_model::{Integrator, ModelError, PerPlane, Plane, StateVector};
 use fathom_scene::{
@@ -179,7 +179,7 @@ pub struct PlanePlan {
     /// The controller, designed.
     pub design: PlaneDesign,
     /// The input's magnitude and rate limits (its unit, per second).
-    pub limits: FinLimits,
+    pub limits: InputLimits,
     /// Where the raw reference comes from.
     pub reference: ReferenceSource,
     /// The prefilter's bandwidth (rad/s).
@@ -267,7 +267,7 @@ pub(super) fn set_plan(
         let prefilter = scene.reference.prefilter;
         planes[plane] = Some(PlanePlan {
             design,
-            limits: FinLimits {
+            limits: InputLimits {
                 max: spec.limits().max_or(input_limit[plane]),
                 rate: spec
                     .limits()

@@ -23,7 +23,7 @@ pub(crate) fn plant(plan: &Plan) -> Box<dyn PlantSim> {
             x: linear_initial(&plan.initial, plane),
             disturbance,
             stepper,
-            fin_override: None,
+            input_override: None,
         });
     }
     struct Nonlinear<'a>(&'a Plan, Stepper, Disturbance);
@@ -90,11 +90,11 @@ fn initial_state<V: Actuated>(vehicle: &V, plan: &Plan) -> (V::State, V::Command
         init.z.unwrap_or(0.0),
         plan.n_trim_rpm,
     );
-    vehicle.set_propeller(&mut x, &mut u, n);
+    vehicle.set_thrust(&mut x, &mut u, n);
     if let Some(n0) = init.n_rpm {
         // The propeller state starts at n0; its command stays the plant's.
         let mut scratch = u;
-        vehicle.set_propeller(&mut x, &mut scratch, n0);
+        vehicle.set_thrust(&mut x, &mut scratch, n0);
     }
     let named = [
         ("v", init.v),
@@ -121,7 +121,7 @@ fn initial_state<V: Actuated>(vehicle: &V, plan: &Plan) -> (V::State, V::Command
         if let (Some(fin), Some(d)) = (fin, value) {
             // The fin state starts deflected; its command stays the operating point's.
             let mut scratch = u;
-            vehicle.set_fin(&mut x, &mut scratch, fin, d);
+            vehicle.set_input(&mut x, &mut scratch, fin, d);
         }
     }
     (x, u)

@@ -305,12 +305,12 @@ impl Run {
 
     /// The plane inputs held over the step: each loop's; none for a plane without one
     /// (its command channel keeps the schedule's or the operating point's value).
-    fn fins(&self) -> PerPlane<Option<f64>> {
-        let mut fins = PerPlane::default();
+    fn inputs(&self) -> PerPlane<Option<f64>> {
+        let mut inputs = PerPlane::default();
         for l in &self.loops {
-            fins[l.plane] = Some(l.u);
+            inputs[l.plane] = Some(l.u);
         }
-        fins
+        inputs
     }
 
     /// A control instant of station keeping: the wrench, through the allocation, held on
@@ -330,8 +330,8 @@ impl Run {
         for l in self.loops.iter_mut() {
             l.command(t, self.plant.plane_state(l.plane));
         }
-        let fins = self.fins();
-        self.plant.hold(fins, t);
+        let inputs = self.inputs();
+        self.plant.hold(inputs, t);
         // The pose, only for guidance that follows it (building it is not free).
         let vehicle = self
             .loops
@@ -341,7 +341,7 @@ impl Run {
             .flatten();
         for l in self.loops.iter_mut() {
             let x = self.plant.plane_state(l.plane);
-            let rate = match self.plant.plane_rate(l.plane, fins, t) {
+            let rate = match self.plant.plane_rate(l.plane, inputs, t) {
                 Ok(rate) => Some(rate),
                 Err(e) => {
                     self.failure = Some(SimError::Model {
@@ -429,7 +429,7 @@ impl Run {
 
     /// The plant over `[t, t + h)`, the state check, and the world at the new pose.
     fn advance(&mut self, t: f64, recorders: &mut [&mut dyn Recorder]) -> Result<(), SimError> {
-        let (h, fins) = (self.clock.h, self.fins());
+        let (h, inputs) = (self.clock.h, self.inputs());
         let stepped = match self.world.as_mut().and_then(World::response_mut) {
             Some(response) => {
                 let x = self.plant.state();
@@ -441,9 +441,9 @@ impl Run {
                 } else {
                     1
                 };
-                self.plant.step_pushed(t, h, fins, n, response)
+                self.plant.step_pushed(t, h, inputs, n, response)
             }
-            None => self.plant.step(t, h, fins),
+            None => self.plant.step(t, h, inputs),
         };
         if let Err(e) = stepped {
             let failure = SimError::Model {

@@ -3,7 +3,7 @@
 //! uncertainty it faces, and its metrics.
 
 use fathom_control::{
-    Controller, DivingPrefilter, FinLimits, Measurement, Plant, SteeringPrefilter,
+    Controller, DivingPrefilter, InputLimits, Measurement, Plant, SteeringPrefilter,
 };
 use fathom_model::Plane;
 use nalgebra::{RowVector3, Vector3};
@@ -80,7 +80,7 @@ pub(crate) struct Surroundings<'a> {
 pub(crate) struct PlaneLoop {
     pub plane: Plane,
     ctrl: Box<dyn Controller>,
-    limits: FinLimits,
+    limits: InputLimits,
     /// The nominal plane model; none when the scene needs no model (open-loop only, and the
     /// vehicle does not trim): the lumped uncertainty is then NaN.
     nominal: Option<Plant>,

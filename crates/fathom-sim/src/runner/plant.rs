@@ -47,11 +47,11 @@ pub(crate) trait PlantSim: Send {
     fn plane_rate(
         &self,
         plane: Plane,
-        fins: PerPlane<Option<f64>>,
+        inputs: PerPlane<Option<f64>>,
         t: f64,
     ) -> Result<Vector3<f64>, ModelError>;
-    /// Advance by `h` with the fins (and any overridden command channels) held.
-    fn step(&mut self, t: f64, h: f64, fins: PerPlane<Option<f64>>) -> Result<(), ModelError>;
+    /// Advance by `h` with the plane inputs (and any overridden command channels) held.
+    fn step(&mut self, t: f64, h: f64, inputs: PerPlane<Option<f64>>) -> Result<(), ModelError>;
     /// As [`PlantSim::step`], in `substeps` equal steps, with the body wrench
     /// `push.wrench(x)` added to `tau` in every stage and `push.settle(x)` told the state
     /// after each substep: the contact response. A plant without a vehicle has no contacts.
@@ -59,17 +59,17 @@ pub(crate) trait PlantSim: Send {
         &mut self,
         t: f64,
         h: f64,
-        fins: PerPlane<Option<f64>>,
+        inputs: PerPlane<Option<f64>>,
         substeps: u32,
         push: &mut dyn Push,
     ) -> Result<(), ModelError> {
         let _ = (substeps, push);
-        self.step(t, h, fins)
+        self.step(t, h, inputs)
     }
-    /// Hold the plane inputs `fins` from time `t` on (what the next step applies, and the
+    /// Hold the plane inputs `inputs` from time `t` on (what the next step applies, and the
     /// actuators a sample shows).
-    fn hold(&mut self, fins: PerPlane<Option<f64>>, t: f64) {
-        let _ = (fins, t);
+    fn hold(&mut self, inputs: PerPlane<Option<f64>>, t: f64) {
+        let _ = (inputs, t);
     }
     /// The vehicle pose and its actuators under the held inputs, if there is a vehicle.
     fn vehicle(&self) -> Option<VehicleSample>;
@@ -102,7 +102,7 @@ pub(crate) struct LinearSim {
     pub disturbance: Disturbance,
     pub stepper: Stepper,
     /// A fin command set from outside for the next step.
-    pub fin_override: Option<f64>,
+    pub input_override: Option<f64>,
 }
 
 impl PlantSim for LinearSim {
@@ -112,17 +112,17 @@ impl PlantSim for LinearSim {
     fn plane_rate(
         &self,
         _plane: Plane,
-        fins: PerPlane<Option<f64>>,
+        inputs: PerPlane<Option<f64>>,
         t: f64,
     ) -> Result<Vector3<f64>, ModelError> {
-        let u = fins[self.plane].unwrap_or(0.0);
+        let u = inputs[self.plane].unwrap_or(0.0);
         Ok(self.truth.xdot(&self.x, u + self.disturbance.at(t)))
     }
-    fn step(&mut self, t: f64, h: f64, fins: PerPlane<Option<f64>>) -> Result<(), ModelError> {
+    fn step(&mut self, t: f64, h: f64, inputs: PerPlane<Option<f64>>) -> Result<(), ModelError> {
         let u = self
-            .fin_override
+            .input_override
             .take()
-            .unwrap_or(fins[self.plane].unwrap_or(0.0));
+            .unwrap_or(inputs[self.plane].unwrap_or(0.0));
         let (truth, d) = (&self.truth, self.disturbance);
         let f = |t: f64, x: &Vector3<f64>| Ok(truth.xdot(x, u + d.at(t)));
         self.x = self.stepper.advance(f, t, &self.x, h)?;
@@ -157,7 +157,7 @@ impl PlantSim for LinearSim {
         }
     }
     fn override_command(&mut self, _index: usize, value: f64) {
-        self.fin_override = Some(value);
+        self.input_override = Some(value);
     }
     fn schedule_command(&mut self, _index: usize, _value: f64) {
         // A linear plant has no scheduled channels (the scene refuses them).
@@ -186,12 +186,12 @@ pub(crate) struct NonlinearSim<V: BuiltIn> {
 impl<V: BuiltIn> NonlinearSim<V> {
     /// The command vector: the base, the driven planes' inputs (plus the matched
     /// disturbance) and overrides.
-    fn command(&self, fins: PerPlane<Option<f64>>, t: f64) -> V::Command {
+    fn command(&self, inputs: PerPlane<Option<f64>>, t: f64) -> V::Command {
         let d = self.disturbance.at(t);
         let mut u = self.base;
         for plane in Plane::ALL {
-            if let (Some(input), Some(f)) = (V::input_of(plane), fins[plane]) {
-                self.vehicle.set_fin_command(&mut u, input, f + d);
+            if let (Some(input), Some(f)) = (V::input_of(plane), inputs[plane]) {
+                self.vehicle.set_input_command(&mut u, input, f + d);
             }
         }
         for &(i, v) in &self.overrides {
@@ -201,9 +201,9 @@ impl<V: BuiltIn> NonlinearSim<V> {
     }
 
     /// The command held over the step from `t`, which takes the step's overrides.
-    fn begin_step(&mut self, fins: PerPlane<Option<f64>>, t: f64) -> V::Command {
-        let u = self.command(fins, t);
-        self.held = (fins, t);
+    fn begin_step(&mut self, inputs: PerPlane<Option<f64>>, t: f64) -> V::Command {
+        let u = self.command(inputs, t);
+        self.held = (inputs, t);
         self.overrides.clear();
         u
     }
@@ -233,19 +233,19 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
     fn plane_rate(
         &self,
         plane: Plane,
-        fins: PerPlane<Option<f64>>,
+        inputs: PerPlane<Option<f64>>,
         t: f64,
     ) -> Result<Vector3<f64>, ModelError> {
         let xd = self
             .vehicle
-            .xdot(&self.x, &self.command(fins, t), &self.current)?;
+            .xdot(&self.x, &self.command(inputs, t), &self.current)?;
         Ok(plane.of(&xd))
     }
-    fn hold(&mut self, fins: PerPlane<Option<f64>>, t: f64) {
-        self.held = (fins, t);
+    fn hold(&mut self, inputs: PerPlane<Option<f64>>, t: f64) {
+        self.held = (inputs, t);
     }
-    fn step(&mut self, t: f64, h: f64, fins: PerPlane<Option<f64>>) -> Result<(), ModelError> {
-        let u = self.begin_step(fins, t);
+    fn step(&mut self, t: f64, h: f64, inputs: PerPlane<Option<f64>>) -> Result<(), ModelError> {
+        let u = self.begin_step(inputs, t);
         let (vehicle, current) = (&self.vehicle, self.current);
         let f = |_t: f64, x: &V::State| vehicle.xdot(x, &u, &current);
         self.x = self.stepper.advance(f, t, &self.x, h)?;
@@ -256,11 +256,11 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
         &mut self,
         t: f64,
         h: f64,
-        fins: PerPlane<Option<f64>>,
+        inputs: PerPlane<Option<f64>>,
         substeps: u32,
         push: &mut dyn Push,
     ) -> Result<(), ModelError> {
-        let u = self.begin_step(fins, t);
+        let u = self.begin_step(inputs, t);
         let (current, m_inv) = (self.current, self.m_inv);
         let n = substeps.max(1);
         let hs = h / f64::from(n);

@@ -61,8 +61,10 @@ impl FileVehicle {
 }
 
 impl Actuated for FileVehicle {
-    const FIN_NAMES: &'static [&'static str] = &["N", "Z"];
+    const INPUT_NAMES: &'static [&'static str] = &["N", "Z"];
     const INPUT_UNIT: &'static str = "N, N m";
+    /// The surge force X: what the allocation turns into thruster commands.
+    const THRUST_UNIT: &'static str = "N";
 
     fn input_channel(_fin: usize) -> Option<usize> {
         None
@@ -70,8 +72,8 @@ impl Actuated for FileVehicle {
     fn input_limit(&self, fin: usize) -> Option<f64> {
         Some(self.max_along(INPUT_AXES[fin]))
     }
-    /// The largest surge force (N): the trim's "propeller" is X.
-    fn n_max_rpm(&self) -> f64 {
+    /// The largest surge force (N) the thrusters can make.
+    fn thrust_max(&self) -> f64 {
         self.max_along(SURGE)
     }
     fn operating_point(&self, u0: f64, depth: f64, x_force: f64) -> (FileState, FileCommand) {
@@ -84,21 +86,21 @@ impl Actuated for FileVehicle {
         self.settle_states(&mut x, &u);
         (x, u)
     }
-    fn set_propeller(&self, x: &mut FileState, u: &mut FileCommand, x_force: f64) {
+    fn set_thrust(&self, x: &mut FileState, u: &mut FileCommand, x_force: f64) {
         *u = self.with_component(u, SURGE, x_force);
         self.settle_states(x, u);
     }
-    fn set_fin(&self, x: &mut FileState, u: &mut FileCommand, fin: usize, value: f64) {
+    fn set_input(&self, x: &mut FileState, u: &mut FileCommand, fin: usize, value: f64) {
         *u = self.with_component(u, INPUT_AXES[fin], value);
         self.settle_states(x, u);
     }
-    fn set_fin_command(&self, u: &mut FileCommand, fin: usize, value: f64) {
+    fn set_input_command(&self, u: &mut FileCommand, fin: usize, value: f64) {
         *u = self.with_component(u, INPUT_AXES[fin], value);
     }
-    fn fin(&self, _x: &FileState, u: &FileCommand, fin: usize) -> f64 {
+    fn input(&self, _x: &FileState, u: &FileCommand, fin: usize) -> f64 {
         self.wrench(u.as_slice())[INPUT_AXES[fin]]
     }
-    fn propeller(&self, _x: &FileState, u: &FileCommand) -> f64 {
+    fn thrust(&self, _x: &FileState, u: &FileCommand) -> f64 {
         self.wrench(u.as_slice())[SURGE]
     }
 }
