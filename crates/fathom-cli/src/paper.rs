@@ -18,82 +18,14 @@ use std::sync::atomic::AtomicBool;
 
 use fathom_model::Plane;
 use fathom_scene::SceneSource;
-use fathom_sim::{Plan, PlaneMetrics, RunMetrics};
+use fathom_sim::{Plan, PlaneMetric, PlaneMetrics, RunMetrics};
 
-/// A quantity of one plane's metrics, as a table shows it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Metric {
-    /// RMS of `y - y_d` over the whole run.
-    RmsWhole,
-    /// Largest `|y - y_d|` over the whole run.
-    MaxWhole,
-    /// RMS of `y - y_d` after the settling windows.
-    RmsSettled,
-    /// Largest `|y - y_d|` after the settling windows.
-    MaxSettled,
-    /// Integral of `|y - y_d|`.
-    Iae,
-    /// Largest overshoot of the steps (%).
-    Overshoot,
-    /// Mean settling time of the steps that settled (s).
-    Settling,
-    /// Largest steady-state error of the segments.
-    SteadyState,
-    /// Integral of `u^2`.
-    Energy,
-    /// Total variation of the fin command.
-    TotalVariation,
-    /// Time at the fin limit, whole run (s).
-    Saturated,
-    /// Longest time at the fin limit in one segment (s).
-    SaturatedPerStep,
-    /// RMS of the true lumped uncertainty e.
-    RmsE,
-    /// Largest `|e|`.
-    MaxE,
-    /// RMS of `e - e_hat`.
-    RmsEstimation,
-    /// Largest `|sigma|`.
-    MaxSigma,
-    /// Reaching time of the surface from `sigma(0)` (s).
-    SigmaReach,
-}
-
-impl Metric {
-    /// Its value from a plane's metrics; tracking errors of the steering plane in degrees.
-    pub fn of(self, m: &PlaneMetrics, plane: Plane) -> f64 {
-        let angle = |x: f64| match plane {
-            Plane::Steering => x.to_degrees(),
-            Plane::Diving => x,
-        };
-        let finite_mean = |v: &[f64]| {
-            let ok: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
-            if ok.is_empty() {
-                f64::NAN
-            } else {
-                ok.iter().sum::<f64>() / ok.len() as f64
-            }
-        };
-        let largest = |v: &[f64]| v.iter().copied().fold(f64::NAN, f64::max);
-        match self {
-            Metric::RmsWhole => angle(m.rms_error_whole),
-            Metric::MaxWhole => angle(m.max_error_whole),
-            Metric::RmsSettled => angle(m.rms_error_settled),
-            Metric::MaxSettled => angle(m.max_error_settled),
-            Metric::Iae => angle(m.iae),
-            Metric::Overshoot => largest(&m.overshoot_pct),
-            Metric::Settling => finite_mean(&m.settling_time),
-            Metric::SteadyState => angle(largest(&m.steady_state_error)),
-            Metric::Energy => m.control_energy,
-            Metric::TotalVariation => m.control_total_variation,
-            Metric::Saturated => m.time_saturated,
-            Metric::SaturatedPerStep => largest(&m.time_saturated_per_step),
-            Metric::RmsE => m.rms_e,
-            Metric::MaxE => m.max_abs_e,
-            Metric::RmsEstimation => m.rms_e_minus_e_hat,
-            Metric::MaxSigma => m.max_abs_sigma,
-            Metric::SigmaReach => m.sigma_reach_time,
-        }
+/// A cell's value: the plane metric, the steering plane's errors in degrees.
+fn shown(metric: PlaneMetric, m: &PlaneMetrics, plane: Plane) -> f64 {
+    let v = metric.of(m);
+    match (plane, metric.in_output_unit()) {
+        (Plane::Steering, true) => v.to_degrees(),
+        _ => v,
     }
 }
 
@@ -108,7 +40,7 @@ pub struct Cell {
     /// Plane.
     pub plane: Plane,
     /// Metric.
-    pub metric: Metric,
+    pub metric: PlaneMetric,
 }
 
 /// A table: its identifier (the first cell of the header), column headers, and rows of a
@@ -141,7 +73,7 @@ const STEERING_SETS: [&str; 4] = ["ude-smc", "ude-smc-eq39", "smc", "pid"];
 const DIVING_SETS: [&str; 5] = ["ude-smc", "ude-smc-eq39", "smc", "pid-paper", "pid-tuned"];
 const TAUS: [&str; 5] = ["0.05", "0.1", "0.25", "0.5", "1.0"];
 
-fn cell(scene: &str, controller: &str, plane: Plane, metric: Metric) -> Cell {
+fn cell(scene: &str, controller: &str, plane: Plane, metric: PlaneMetric) -> Cell {
     Cell {
         scene: scene.to_owned(),
         controller: controller.to_owned(),
@@ -156,7 +88,7 @@ fn condition_spec(
     plane: Plane,
     sets: &'static [&'static str],
     columns: &'static [&'static str],
-    metrics: &[Metric],
+    metrics: &[PlaneMetric],
 ) -> Spec {
     let mut rows = Vec::new();
     for cond in CONDITIONS {
@@ -178,7 +110,7 @@ fn condition_spec(
 }
 
 fn specs() -> Vec<Spec> {
-    use Metric::*;
+    use PlaneMetric::*;
     let s = Plane::Steering;
     let d = Plane::Diving;
     let mut all = vec![
@@ -194,7 +126,14 @@ fn specs() -> Vec<Spec> {
                 "IAE (deg s)",
                 "ss error (deg)",
             ],
-            &[RmsWhole, MaxWhole, RmsSettled, MaxSettled, Iae, SteadyState],
+            &[
+                RmsErrorWhole,
+                MaxErrorWhole,
+                RmsErrorSettled,
+                MaxErrorSettled,
+                Iae,
+                SteadyStateErrorMax,
+            ],
         ),
         condition_spec(
             "steering control",
@@ -210,13 +149,13 @@ fn specs() -> Vec<Spec> {
                 "max abs sigma",
             ],
             &[
-                Energy,
-                TotalVariation,
-                Saturated,
+                ControlEnergy,
+                ControlTotalVariation,
+                TimeSaturated,
                 RmsE,
-                MaxE,
-                RmsEstimation,
-                MaxSigma,
+                MaxAbsE,
+                RmsEMinusEHat,
+                MaxAbsSigma,
             ],
         ),
         condition_spec(
@@ -234,14 +173,14 @@ fn specs() -> Vec<Spec> {
                 "ss error (m)",
             ],
             &[
-                RmsWhole,
-                MaxWhole,
-                RmsSettled,
-                MaxSettled,
+                RmsErrorWhole,
+                MaxErrorWhole,
+                RmsErrorSettled,
+                MaxErrorSettled,
                 Iae,
-                Overshoot,
-                Settling,
-                SteadyState,
+                OvershootPctMax,
+                SettlingTimeMean,
+                SteadyStateErrorMax,
             ],
         ),
         condition_spec(
@@ -259,14 +198,14 @@ fn specs() -> Vec<Spec> {
                 "max abs sigma",
             ],
             &[
-                Energy,
-                TotalVariation,
-                Saturated,
-                SaturatedPerStep,
+                ControlEnergy,
+                ControlTotalVariation,
+                TimeSaturated,
+                TimeSaturatedPerStepMax,
                 RmsE,
-                MaxE,
-                RmsEstimation,
-                MaxSigma,
+                MaxAbsE,
+                RmsEMinusEHat,
+                MaxAbsSigma,
             ],
         ),
     ];
@@ -280,20 +219,20 @@ fn study_specs() -> Vec<Spec> {
 
 /// `studies/tau_*`: UDE-SMC's tau on the 40 % disturbed conditions.
 fn tau_spec() -> Spec {
-    use Metric::*;
+    use PlaneMetric::*;
     let (s, d) = (Plane::Steering, Plane::Diving);
     let rows = TAUS
         .iter()
         .map(|tau| {
             let set = format!("tau-{tau}");
             let cells = vec![
-                cell("studies/tau_steering", &set, s, RmsWhole),
-                cell("studies/tau_steering", &set, s, RmsSettled),
-                cell("studies/tau_steering", &set, s, RmsEstimation),
-                cell("studies/tau_diving", &set, d, RmsWhole),
-                cell("studies/tau_diving", &set, d, RmsSettled),
-                cell("studies/tau_diving", &set, d, RmsEstimation),
-                cell("studies/tau_diving", &set, d, TotalVariation),
+                cell("studies/tau_steering", &set, s, RmsErrorWhole),
+                cell("studies/tau_steering", &set, s, RmsErrorSettled),
+                cell("studies/tau_steering", &set, s, RmsEMinusEHat),
+                cell("studies/tau_diving", &set, d, RmsErrorWhole),
+                cell("studies/tau_diving", &set, d, RmsErrorSettled),
+                cell("studies/tau_diving", &set, d, RmsEMinusEHat),
+                cell("studies/tau_diving", &set, d, ControlTotalVariation),
             ];
             (vec![(*tau).to_owned()], cells)
         })
@@ -316,7 +255,7 @@ fn tau_spec() -> Spec {
 
 /// `studies/eq55_*`: SMC with and without the `S x_d_dot` term, nominal.
 fn eq55_spec() -> Spec {
-    use Metric::*;
+    use PlaneMetric::*;
     let planes = [
         (Plane::Steering, "studies/eq55_steering"),
         (Plane::Diving, "studies/eq55_diving"),
@@ -325,9 +264,15 @@ fn eq55_spec() -> Spec {
         .into_iter()
         .flat_map(|(plane, scene)| {
             ["smc", "smc-eq55"].map(|set| {
-                let cells = [RmsWhole, MaxWhole, RmsSettled, SteadyState, TotalVariation]
-                    .map(|m| cell(scene, set, plane, m))
-                    .to_vec();
+                let cells = [
+                    RmsErrorWhole,
+                    MaxErrorWhole,
+                    RmsErrorSettled,
+                    SteadyStateErrorMax,
+                    ControlTotalVariation,
+                ]
+                .map(|m| cell(scene, set, plane, m))
+                .to_vec();
                 (vec![plane.to_string(), set.to_owned()], cells)
             })
         })
@@ -348,7 +293,7 @@ fn eq55_spec() -> Spec {
 
 /// `studies/no_sway` against `steering_nominal`: the steering reference with `v_d = 0`.
 fn sway_spec() -> Spec {
-    use Metric::*;
+    use PlaneMetric::*;
     let rows = [
         ("steering_nominal", "computed"),
         ("studies/no_sway", "zero"),
@@ -356,9 +301,14 @@ fn sway_spec() -> Spec {
     .into_iter()
     .flat_map(|(scene, vd)| {
         ["ude-smc", "smc", "pid"].map(|set| {
-            let cells = [RmsWhole, MaxWhole, RmsSettled, SteadyState]
-                .map(|m| cell(scene, set, Plane::Steering, m))
-                .to_vec();
+            let cells = [
+                RmsErrorWhole,
+                MaxErrorWhole,
+                RmsErrorSettled,
+                SteadyStateErrorMax,
+            ]
+            .map(|m| cell(scene, set, Plane::Steering, m))
+            .to_vec();
             (vec![vd.to_owned(), set.to_owned()], cells)
         })
     })
@@ -378,16 +328,16 @@ fn sway_spec() -> Spec {
 
 /// `studies/heading_offset`: reaching the surface from a 10 deg initial heading error.
 fn offset_spec() -> Spec {
-    use Metric::*;
+    use PlaneMetric::*;
     let rows = ["ude-smc", "smc"]
         .map(|set| {
             let cells = [
-                SigmaReach,
-                MaxSigma,
-                RmsWhole,
-                MaxWhole,
-                RmsSettled,
-                TotalVariation,
+                SigmaReachTime,
+                MaxAbsSigma,
+                RmsErrorWhole,
+                MaxErrorWhole,
+                RmsErrorSettled,
+                ControlTotalVariation,
             ]
             .map(|m| cell("studies/heading_offset", set, Plane::Steering, m))
             .to_vec();
@@ -458,7 +408,7 @@ fn value(runs: &BTreeMap<String, Vec<RunMetrics>>, c: &Cell) -> Result<f64, Stri
         .and_then(|r| r.iter().find(|m| m.controller == c.controller))
         .and_then(|m| m.plane(c.plane))
         .ok_or_else(|| format!("{}: no {} set on {}", c.scene, c.controller, c.plane))?;
-    Ok(c.metric.of(metrics, c.plane))
+    Ok(shown(c.metric, metrics, c.plane))
 }
 
 fn run_scene(path: &Path) -> Result<Vec<RunMetrics>, Box<dyn std::error::Error>> {

@@ -544,9 +544,9 @@ fn stream_runs(
     let stop = crate::run::stop_on_ctrl_c();
     let bar = progress_bar(args.quiet, runs.len(), resumed);
     let mut sink = |rows: &[Row]| {
-        part.append(rows).map_err(|e| fathom_sim::SimError::Scene {
-            key: "output".into(),
-            message: format!("{}: {e}", target.display()),
+        part.append(rows).map_err(|e| fathom_sim::SimError::Output {
+            path: target.to_path_buf(),
+            message: format!("{e:#}"),
         })
     };
     sweep::sweep_into(

@@ -295,12 +295,8 @@ impl Vehicle {
             file: None,
             definition: definition(py, model, file)?,
         };
-        let inner = fathom::sim::plan::vehicle_of(&spec).map_err(|e| match e {
-            fathom::sim::SimError::Scene { key, message } => {
-                value_error(format!("{key}: {message}"))
-            }
-            other => value_error(other.to_string()),
-        })?;
+        // A parameter or file the vehicle cannot take names its key: a ValueError.
+        let inner = fathom::sim::plan::vehicle_of(&spec).map_err(|e| value_error(e.to_string()))?;
         Ok(Self { inner })
     }
 

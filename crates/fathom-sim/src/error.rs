@@ -1,5 +1,6 @@
 use fathom_control::ControlError;
 use fathom_model::ModelError;
+use fathom_model::linearize::TrimError;
 
 use crate::recorder::RecordError;
 
@@ -7,13 +8,51 @@ use crate::recorder::RecordError;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum SimError {
-    /// A scene value the simulator cannot use; `key` is the dotted path in the scene file.
+    /// A scene value the simulator cannot use (beyond what the integrator, the contact law
+    /// or the hull can take, or missing where something needs it); `key` is the dotted path
+    /// in the scene file.
     #[error("{key}: {message}")]
     Scene {
         /// Dotted key path (`plant.speed`).
         key: String,
         /// What is wrong.
         message: String,
+    },
+    /// The scene asks the vehicle for what it does not have: a plane input, a command
+    /// channel, a thrust allocation, a parameter, a model.
+    #[error("{key}: {message}")]
+    Unsupported {
+        /// Dotted key path of what asks.
+        key: String,
+        /// What the vehicle lacks, and what it has.
+        message: String,
+    },
+    /// The vehicle's parameters do not make a vehicle (the model's own checks).
+    #[error("{key}: {source}")]
+    Parameters {
+        /// Dotted key path (`vehicle.params`, `environment.uncertainty`).
+        key: String,
+        /// The model's error.
+        #[source]
+        source: ModelError,
+    },
+    /// No trim at the scene's speed.
+    #[error("{key}: {source}")]
+    Trim {
+        /// Dotted key path (`plant.speed`).
+        key: String,
+        /// Why not.
+        #[source]
+        source: TrimError,
+    },
+    /// The linearization at the trim failed.
+    #[error("{key}: the linearization at the trim failed: {source}")]
+    Linearize {
+        /// Dotted key path (`plant.speed`).
+        key: String,
+        /// The model's error.
+        #[source]
+        source: ModelError,
     },
     /// The simulation diverged: time and state where it blew up.
     #[error("the run `{run}` diverged at t = {t_secs:.3} s: {reason}; state: {state}")]
@@ -75,6 +114,25 @@ pub enum SimError {
         /// The channels the run has, comma-separated.
         available: String,
     },
+    /// A controller set by a name the scene does not have (a sweep's `--controllers`).
+    #[error("no controller set named `{name}`; the scene has {sets}")]
+    NoSetNamed {
+        /// The name asked for.
+        name: String,
+        /// The scene's set names, quoted and comma-separated.
+        sets: String,
+    },
+    /// The worker threads of a sweep could not be started.
+    #[error("cannot start the sweep's threads")]
+    Threads(#[from] rayon::ThreadPoolBuildError),
+    /// A caller's sink could not write what a run produced (a sweep's results file).
+    #[error("cannot write {path}: {message}")]
+    Output {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Why not.
+        message: String,
+    },
     /// A run of a controller set the plan does not have.
     #[error("no controller set {set}: the plan has {sets}")]
     NoSet {
@@ -98,10 +156,38 @@ impl SimError {
         self,
         source: &fathom_scene::SceneSource,
     ) -> Result<fathom_scene::SceneError, Self> {
+        match self.key() {
+            Some(key) => Ok(source.error_at(key, self.what())),
+            None => Err(self),
+        }
+    }
+
+    /// The scene key the error is about, if it is about one.
+    pub fn key(&self) -> Option<&str> {
         match self {
-            SimError::Scene { key, message } => Ok(source.error_at(&key, message)),
-            SimError::Control { key, source: err } => Ok(source.error_at(&key, err.to_string())),
-            other => Err(other),
+            SimError::Scene { key, .. }
+            | SimError::Unsupported { key, .. }
+            | SimError::Parameters { key, .. }
+            | SimError::Trim { key, .. }
+            | SimError::Linearize { key, .. }
+            | SimError::Control { key, .. } => Some(key),
+            _ => None,
+        }
+    }
+
+    /// What is wrong, without the key: the message, or the cause's.
+    pub fn what(&self) -> String {
+        match self {
+            SimError::Scene { message, .. } | SimError::Unsupported { message, .. } => {
+                message.clone()
+            }
+            SimError::Parameters { source, .. } => source.to_string(),
+            SimError::Trim { source, .. } => source.to_string(),
+            SimError::Linearize { source, .. } => {
+                format!("the linearization at the trim failed: {source}")
+            }
+            SimError::Control { source, .. } => source.to_string(),
+            other => other.to_string(),
         }
     }
 }

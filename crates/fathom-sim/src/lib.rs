@@ -62,6 +62,7 @@ pub mod guidance;
 pub mod hull;
 pub mod metrics;
 pub mod plan;
+mod plane_metric;
 pub mod recorder;
 pub mod runner;
 pub mod sweep;
@@ -70,6 +71,7 @@ pub mod world;
 pub use error::SimError;
 pub use metrics::{PlaneMetrics, RunMetrics};
 pub use plan::{Clock, Plan};
+pub use plane_metric::PlaneMetric;
 pub use recorder::{
     Columns, CsvRecorder, MemoryRecorder, PlaneSample, RecordError, Recorder, RunInfo, Sample,
     SignalRecorder, VehicleSample,

@@ -15,7 +15,7 @@ use fathom_scene::{Scene, Uncertainty, UncertaintyPattern};
 use rayon::prelude::*;
 
 use crate::metrics::{PlaneMetrics, RunMetrics};
-use crate::{Plan, SimError};
+use crate::{Plan, PlaneMetric, SimError};
 
 /// What to sweep.
 #[derive(Debug, Clone, PartialEq)]
@@ -102,8 +102,8 @@ pub struct Row {
 pub fn metric_columns(scene: &Scene) -> Vec<String> {
     let mut cols = vec!["simulated_secs".to_owned(), "collisions".to_owned()];
     for plane in planes(scene) {
-        for m in PLANE_METRICS {
-            cols.push(format!("{plane}_{m}"));
+        for m in PlaneMetric::SWEEP {
+            cols.push(format!("{plane}_{}", m.name()));
         }
     }
     if follows_waypoints(scene) {
@@ -112,24 +112,6 @@ pub fn metric_columns(scene: &Scene) -> Vec<String> {
     }
     cols
 }
-
-const PLANE_METRICS: [&str; 15] = [
-    "rms_error_whole",
-    "max_error_whole",
-    "rms_error_settled",
-    "max_error_settled",
-    "iae",
-    "overshoot_pct_max",
-    "settling_time_max",
-    "steady_state_error_max",
-    "control_energy",
-    "control_total_variation",
-    "time_saturated",
-    "rms_e",
-    "max_abs_e",
-    "rms_e_minus_e_hat",
-    "max_abs_sigma",
-];
 
 fn follows_waypoints(scene: &Scene) -> bool {
     scene
@@ -146,50 +128,9 @@ fn planes(scene: &Scene) -> Vec<fathom_model::Plane> {
         .collect()
 }
 
-fn max_of(v: &[f64]) -> f64 {
-    // NaN (a step that never settled) wins: it is the worst case.
-    v.iter().copied().fold(f64::NEG_INFINITY, |a, b| {
-        if a.is_nan() || b.is_nan() {
-            f64::NAN
-        } else {
-            a.max(b)
-        }
-    })
-}
-
-fn plane_values(m: Option<&PlaneMetrics>) -> [f64; PLANE_METRICS.len()] {
-    match m {
-        None => [f64::NAN; PLANE_METRICS.len()],
-        Some(m) => [
-            m.rms_error_whole,
-            m.max_error_whole,
-            m.rms_error_settled,
-            m.max_error_settled,
-            m.iae,
-            if m.overshoot_pct.is_empty() {
-                f64::NAN
-            } else {
-                max_of(&m.overshoot_pct)
-            },
-            if m.settling_time.is_empty() {
-                f64::NAN
-            } else {
-                max_of(&m.settling_time)
-            },
-            if m.steady_state_error.is_empty() {
-                f64::NAN
-            } else {
-                max_of(&m.steady_state_error)
-            },
-            m.control_energy,
-            m.control_total_variation,
-            m.time_saturated,
-            m.rms_e,
-            m.max_abs_e,
-            m.rms_e_minus_e_hat,
-            m.max_abs_sigma,
-        ],
-    }
+/// A plane's sweep columns; NaN for a run without that plane.
+fn plane_values(m: Option<&PlaneMetrics>) -> [f64; PlaneMetric::SWEEP.len()] {
+    PlaneMetric::SWEEP.map(|metric| m.map_or(f64::NAN, |m| metric.of(m)))
 }
 
 /// The scene of one run.
@@ -200,17 +141,14 @@ pub fn run_scene(base: &Scene, r: &SweepRun) -> Result<Scene, SimError> {
         .iter()
         .find(|c| c.name == r.controller)
         .cloned()
-        .ok_or_else(|| SimError::Scene {
-            key: "controller".into(),
-            message: format!(
-                "no controller set named `{}`; the scene has {}",
-                r.controller,
-                base.controllers
-                    .iter()
-                    .map(|c| format!("`{}`", c.name))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
+        .ok_or_else(|| SimError::NoSetNamed {
+            name: r.controller.clone(),
+            sets: base
+                .controllers
+                .iter()
+                .map(|c| format!("`{}`", c.name))
+                .collect::<Vec<_>>()
+                .join(", "),
         })?;
     scene.controllers = vec![set];
     // Seeded draws: the sweep's uncertainty is always the `random` pattern; which
@@ -243,10 +181,11 @@ pub fn run_one(base: &Scene, r: &SweepRun, stop: &AtomicBool) -> Result<Row, Sim
         .first()
         .map(|f| f.to_string())
         .unwrap_or_default();
-    let m: &RunMetrics = outcome.metrics.first().ok_or_else(|| SimError::Scene {
-        key: "controller".into(),
-        message: "the run produced no metrics".into(),
-    })?;
+    // A plan of one set runs one set: its metrics are the first.
+    let m: &RunMetrics = outcome
+        .metrics
+        .first()
+        .ok_or(SimError::NoSet { set: 0, sets: 0 })?;
     let mut values = vec![m.simulated_secs, m.collisions.len() as f64];
     for plane in planes(base) {
         values.extend(plane_values(m.plane(plane)));
@@ -296,10 +235,7 @@ pub fn sweep_into(
     if let Some(n) = threads {
         builder = builder.num_threads(n);
     }
-    let pool = builder.build().map_err(|e| SimError::Scene {
-        key: "threads".into(),
-        message: e.to_string(),
-    })?;
+    let pool = builder.build()?;
     let chunk = 32 * pool.current_num_threads();
     for part in runs.chunks(chunk) {
         if stop.load(std::sync::atomic::Ordering::Relaxed) {

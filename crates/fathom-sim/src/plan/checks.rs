@@ -4,7 +4,7 @@
 use fathom_model::BuiltIn;
 use fathom_scene::{Plane, Scene};
 
-use super::scene_err;
+use super::unsupported;
 use crate::SimError;
 
 /// Each set's schedules on the vehicle's command channels, refusing a channel it does not
@@ -18,7 +18,7 @@ pub(super) fn schedules<V: BuiltIn>(
         for (name, sched) in &set.schedule {
             let key = format!("controller[{ci}].schedule.{name}");
             let Some(i) = V::COMMAND_NAMES.iter().position(|n| n == name) else {
-                return Err(scene_err(
+                return Err(unsupported(
                     &key,
                     format!(
                         "{} has no command channel `{name}` (it has: {})",
@@ -33,7 +33,7 @@ pub(super) fn schedules<V: BuiltIn>(
             ] {
                 let channel = V::input_of(plane).and_then(V::input_channel);
                 if spec.is_some() && channel == Some(i) {
-                    return Err(scene_err(
+                    return Err(unsupported(
                         &key,
                         format!("`{name}` is driven by this set's {plane} controller"),
                     ));
@@ -50,7 +50,7 @@ pub(super) fn schedules<V: BuiltIn>(
 pub(super) fn check_station<V: BuiltIn>(scene: &Scene, v: &V) -> Result<(), SimError> {
     for (ci, set) in scene.controllers.iter().enumerate() {
         if set.station.is_some() && v.commands_for_wrench(&nalgebra::Vector6::zeros()).is_none() {
-            return Err(scene_err(
+            return Err(unsupported(
                 &format!("controller[{ci}].station"),
                 format!(
                     "{} has no thrust allocation to turn a wrench into its commands (a vehicle file with thrusters has)",
@@ -79,7 +79,7 @@ pub(super) fn check_planes<V: BuiltIn>(scene: &Scene) -> Result<(), SimError> {
                 } else {
                     "fin_rate_deg"
                 };
-                return Err(scene_err(
+                return Err(unsupported(
                     &format!("controller[{ci}].{plane}.{key}"),
                     format!(
                         "{}'s {plane} input {} is in {}, not an angle: give `input_max` in {}",
@@ -91,7 +91,7 @@ pub(super) fn check_planes<V: BuiltIn>(scene: &Scene) -> Result<(), SimError> {
                 ));
             }
             if missing(plane) {
-                return Err(scene_err(
+                return Err(unsupported(
                     &format!("controller[{ci}].{plane}"),
                     format!(
                         "{} has no {plane} input (it has: {}); remove this controller",
@@ -105,7 +105,7 @@ pub(super) fn check_planes<V: BuiltIn>(scene: &Scene) -> Result<(), SimError> {
     if let Some(plane) = scene.plant.kind.linear_plane()
         && missing(plane)
     {
-        return Err(scene_err(
+        return Err(unsupported(
             "plant.plane",
             format!("{} has no {plane} model (no {plane} input)", V::NAME),
         ));

@@ -122,8 +122,17 @@ impl Clock {
     }
 }
 
+/// A scene value at `key` the simulator cannot use.
 pub(crate) fn scene_err(key: &str, message: impl Into<String>) -> SimError {
     SimError::Scene {
+        key: key.to_owned(),
+        message: message.into(),
+    }
+}
+
+/// What the scene asks at `key` that the vehicle does not have.
+pub(crate) fn unsupported(key: &str, message: impl Into<String>) -> SimError {
+    SimError::Unsupported {
         key: key.to_owned(),
         message: message.into(),
     }

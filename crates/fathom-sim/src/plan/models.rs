@@ -6,7 +6,7 @@ use fathom_model::linearize::{LinearModel, linearize, trim};
 use fathom_scene::LinearModelKind;
 use nalgebra::{Matrix3, Vector3};
 
-use super::scene_err;
+use super::unsupported;
 use crate::SimError;
 
 /// The nominal steering and diving models at the trim: the paper's (eq. 14, 19) when the
@@ -16,12 +16,15 @@ pub(super) fn models<V: BuiltIn>(
     speed: f64,
     kind: Option<LinearModelKind>,
 ) -> Result<(f64, Plant, Plant), SimError> {
-    let t = trim(v, speed, 10.0).map_err(|e| scene_err("plant.speed", e.to_string()))?;
+    let t = trim(v, speed, 10.0).map_err(|source| SimError::Trim {
+        key: "plant.speed".into(),
+        source,
+    })?;
     let paper = v.paper_models(speed, t.n_rpm);
     let (s, d) = match (kind, paper) {
         (Some(LinearModelKind::Paper) | None, Some(p)) => (p.steering, Some(p.diving)),
         (Some(LinearModelKind::Paper), None) => {
-            return Err(scene_err(
+            return Err(unsupported(
                 "plant.model",
                 format!(
                     "the paper's models exist for nps-auv2 only, not {}; use model = \"jacobian\"",
@@ -30,7 +33,10 @@ pub(super) fn models<V: BuiltIn>(
             ));
         }
         (Some(LinearModelKind::Jacobian) | None, _) => {
-            let lin = linearize(v, &t).map_err(|e| scene_err("plant.speed", e.to_string()))?;
+            let lin = linearize(v, &t).map_err(|source| SimError::Linearize {
+                key: "plant.speed".into(),
+                source,
+            })?;
             (lin.steering(), lin.diving())
         }
     };

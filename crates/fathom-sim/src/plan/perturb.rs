@@ -9,7 +9,7 @@ use fathom_scene::{Plane, Uncertainty, UncertaintyPattern};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
-use super::scene_err;
+use super::unsupported;
 use crate::SimError;
 
 /// Uniform in [-1, 1) from a ChaCha8 stream (53 bits).
@@ -93,7 +93,7 @@ fn is_coefficient(name: &str) -> bool {
 fn check_uncertainty<V: BuiltIn>(params: &V::Params, u: &Uncertainty) -> Result<(), SimError> {
     let names = params.names();
     if !(names.iter().any(|n| is_coefficient(n)) || u.mass || u.inertia || u.bg) {
-        return Err(scene_err(
+        return Err(unsupported(
             "environment.uncertainty",
             format!(
                 "{} has no SNAME coefficient parameters for the uncertainty to scale (docs/VEHICLES.md): choose `mass`{}",
@@ -107,7 +107,7 @@ fn check_uncertainty<V: BuiltIn>(params: &V::Params, u: &Uncertainty) -> Result<
         ));
     }
     if u.mass && V::MASS_PARAMETERS.is_empty() {
-        return Err(scene_err(
+        return Err(unsupported(
             "environment.uncertainty.mass",
             format!(
                 "{} has no mass parameter the uncertainty can scale",
@@ -116,13 +116,13 @@ fn check_uncertainty<V: BuiltIn>(params: &V::Params, u: &Uncertainty) -> Result<
         ));
     }
     if u.inertia && V::INERTIA_PARAMETERS.is_empty() {
-        return Err(scene_err(
+        return Err(unsupported(
             "environment.uncertainty.inertia",
             format!("{}'s inertia follows from its mass: use `mass`", V::NAME),
         ));
     }
     if u.bg && !(names.contains(&"z_g") && names.contains(&"z_b")) {
-        return Err(scene_err(
+        return Err(unsupported(
             "environment.uncertainty.bg",
             format!("{} has no z_g, z_b", V::NAME),
         ));

@@ -7,7 +7,7 @@ use fathom_model::vehicles::KindVisitor;
 use fathom_model::{AnyVehicle, BuiltIn, Parameters, Slot};
 use fathom_scene::VehicleSpec;
 
-use super::scene_err;
+use super::{scene_err, unsupported};
 use crate::SimError;
 
 /// The largest whole-number parameter (a count of strips, ...) a scene may set.
@@ -46,7 +46,7 @@ fn with_params<P: Parameters + Clone>(
                     .min_by_key(|n| levenshtein(n, k))
                     .map(|n| format!("; did you mean `{n}`?"))
                     .unwrap_or_default();
-                return Err(scene_err(
+                return Err(unsupported(
                     &key,
                     format!("{vehicle} has no parameter `{k}`{near}"),
                 ));
@@ -78,8 +78,11 @@ fn levenshtein(a: &str, b: &str) -> usize {
 pub(super) fn nominal_of<V: BuiltIn>(spec: &VehicleSpec) -> Result<(V::Params, V), SimError> {
     let base = V::base_params(spec.definition.as_ref());
     let params = with_params(&base, &spec.params, V::NAME)?;
-    let nominal = V::build(params.clone(), &spec.physics)
-        .map_err(|e| scene_err("vehicle.params", e.to_string()))?;
+    let nominal =
+        V::build(params.clone(), &spec.physics).map_err(|source| SimError::Parameters {
+            key: "vehicle.params".into(),
+            source,
+        })?;
     nominal
         .hull()
         .check()

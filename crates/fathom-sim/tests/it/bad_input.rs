@@ -9,7 +9,7 @@ use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use fathom_scene::SceneSource;
-use fathom_sim::{Plan, SimError};
+use fathom_sim::Plan;
 use proptest::prelude::*;
 
 use crate::repo;
@@ -176,21 +176,13 @@ fn check(path: &std::path::Path, text: &str) -> Result<(), String> {
         }
         let sc = match Plan::resolve(&scene) {
             Ok(sc) => sc,
-            Err(SimError::Scene { key, message }) => {
-                let e = source.error_at(&key, message);
-                return match e.location {
-                    Some(_) => Ok(()),
-                    None => Err(format!("a scenario error without a line: {e}")),
+            Err(e) => {
+                return match e.locate_in(&source) {
+                    Ok(e) if e.location.is_some() => Ok(()),
+                    Ok(e) => Err(format!("a plan error without a line: {e}")),
+                    Err(e) => Err(format!("a plan error that names no scene key: {e}")),
                 };
             }
-            Err(SimError::Control { key, source: c }) => {
-                let e = source.error_at(&key, c.to_string());
-                return match e.location {
-                    Some(_) => Ok(()),
-                    None => Err(format!("a design error without a line: {e}")),
-                };
-            }
-            Err(e) => return Err(format!("a scenario error that is not a scene error: {e}")),
         };
         fathom_sim::run(&sc, &mut [], &AtomicBool::new(false), &mut |_, _| {})
             .map(|_| ())

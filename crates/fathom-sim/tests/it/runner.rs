@@ -144,9 +144,9 @@ fn a_speed_the_vehicle_cannot_trim_at_names_the_key() {
     let err =
         fathom_sim::Plan::resolve(&scene_text(&text)).expect_err("2.5 m/s is beyond the propeller");
     match err {
-        SimError::Scene { key, message } => {
+        SimError::Trim { key, source } => {
             assert_eq!(key, "plant.speed");
-            assert!(message.contains("cannot reach"), "{message}");
+            assert!(source.to_string().contains("cannot reach"), "{source}");
         }
         other => panic!("{other}"),
     }

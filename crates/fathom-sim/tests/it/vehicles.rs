@@ -174,10 +174,11 @@ fn a_scene_that_uses_a_trim_is_refused_without_a_speed() {
     );
 }
 
+/// The key and message of a scene the plan refuses at a key.
 fn refused(text: &str) -> (String, String) {
     match Plan::resolve(&scene_text(text)) {
-        Err(SimError::Scene { key, message }) => (key, message),
-        other => panic!("expected a scene error, got {other:?}"),
+        Err(e) if e.key().is_some() => (e.key().unwrap_or_default().to_owned(), e.what()),
+        other => panic!("expected an error at a scene key, got {other:?}"),
     }
 }
 
@@ -189,6 +190,10 @@ fn the_otter_cannot_dive_nor_take_degrees_for_its_shaft_speeds() {
         "steering = { kind = \"pid\", tune = { crossover = 0.6 }, input_max = 30.0 }",
         "steering = { kind = \"pid\", tune = { crossover = 0.6 }, input_max = 30.0 }\ndiving = { kind = \"open-loop\", times = [0.0], values = [0.0] }",
     );
+    assert!(matches!(
+        Plan::resolve(&scene_text(&diving)),
+        Err(SimError::Unsupported { .. })
+    ));
     let (key, message) = refused(&diving);
     assert_eq!(key, "controller[0].diving");
     assert!(message.contains("no diving input"), "{message}");
@@ -337,7 +342,7 @@ fn station_keeping_needs_a_thrust_allocation() {
             "station = { position = [0.0, 0.0, 0.0], kp = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0] }\n[controller.schedule]",
         );
     match Plan::resolve(&scene_text(&text)) {
-        Err(SimError::Scene { key, message }) => {
+        Err(SimError::Unsupported { key, message }) => {
             assert_eq!(key, "controller[0].station");
             assert!(message.contains("no thrust allocation"), "{message}");
         }
