@@ -8,40 +8,18 @@ use std::sync::atomic::AtomicBool;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fathom_rerun::RerunRecorder;
-use fathom_scene::SceneSource;
 use fathom_sim::{Plan, Recorder};
 
 /// `scenes/paper/diving_disturbance_40.toml` with its UDE-SMC only, logged at 20 Hz.
-const SCENE: &str = r#"
-name = "bench-diving"
-[vehicle]
-model = "nps-auv2"
-[plant]
-kind = "linear"
-plane = "diving"
-speed = 1.2
-[simulation]
-duration = 2000.0
-step = 0.01
-[reference.diving]
-kind = "steps"
-times = [0.0, 500.0, 1000.0, 1500.0]
-values = [10.0, 20.0, 30.0, 40.0]
-prefilter_omega = 0.25
-[environment]
-disturbance = { amplitude = 0.1, omega = 0.02 }
-uncertainty = { percent = 40.0 }
-[[controller]]
-name = "ude-smc"
-diving = { kind = "ude-smc", surface = [10.33, 30.16, -2.19], k = 1.0, tau = 0.1, input_max = 0.5 }
-[output]
-log_rate = 20.0
-"#;
+fn scene() -> fathom_scene::Scene {
+    let mut scene = fathom_fixtures::shipped("scenes/paper/diving_disturbance_40.toml");
+    scene.controllers.retain(|c| c.name == "ude-smc");
+    scene.output.log_rate = 20.0;
+    scene
+}
 
 fn benches(c: &mut Criterion) {
-    let scene = SceneSource::new("bench.toml", SCENE)
-        .parse()
-        .expect("scene");
+    let scene = scene();
     let sc = Plan::resolve(&scene).expect("plan");
     let stop = AtomicBool::new(false);
     let path = std::env::temp_dir().join(format!("fathom-bench-{}.rrd", std::process::id()));

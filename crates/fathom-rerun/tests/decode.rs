@@ -7,7 +7,6 @@ use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 
 use fathom_rerun::RerunRecorder;
-use fathom_scene::SceneSource;
 use fathom_sim::{MemoryRecorder, Plan, Recorder};
 
 /// Decode a recording with rerun's own decoder (then delete it): rows per entity path.
@@ -24,42 +23,9 @@ fn rows_by_entity(path: &std::path::Path) -> BTreeMap<String, u64> {
     rows
 }
 
-const SCENE: &str = r#"
-name = "decode"
-[vehicle]
-model = "nps-auv2"
-initial = { z = 10.0 }
-[plant]
-kind = "nonlinear"
-model = "jacobian"
-speed = 1.2
-[simulation]
-duration = 5.0
-[reference.steering]
-kind = "steps"
-times = [0.0]
-values_deg = [10.0]
-[reference.diving]
-kind = "steps"
-times = [0.0]
-values = [12.0]
-[[controller]]
-name = "ude-smc"
-steering = { kind = "ude-smc", surface = [0.01, 0.08, 0.05], fin_max_deg = 20.0 }
-diving = { kind = "ude-smc", surface = [10.33, 30.16, -2.19], fin_max_deg = 20.0 }
-[[controller]]
-name = "pid"
-steering = { kind = "pid", kp = 3.8389, ki = 0.12088, kd = 4.9543, fin_max_deg = 20.0 }
-diving = { kind = "pid", kp = -0.2149, ki = -0.006446, kd = -1.7727, fin_max_deg = 20.0 }
-[output]
-log_rate = 10.0
-"#;
-
 #[test]
 fn recording_decodes_with_the_expected_entities_and_rows() {
-    let scene = SceneSource::new("decode.toml", SCENE)
-        .parse()
-        .expect("scene");
+    let scene = fathom_fixtures::nps_two_sets(5.0);
     let sc = Plan::resolve(&scene).expect("plan");
     let path = std::env::temp_dir().join(format!("fathom-decode-{}.rrd", std::process::id()));
     let mut mem = MemoryRecorder::default();
@@ -100,28 +66,32 @@ fn recording_decodes_with_the_expected_entities_and_rows() {
     assert!(rows.contains_key("/world"), "view coordinates");
 }
 
-const WORLD_SCENE: &str = r#"
-name = "decode-world"
-[vehicle]
-model = "nps-auv2"
-initial = { z = 10.0 }
-[plant]
-kind = "nonlinear"
-model = "jacobian"
-speed = 1.2
-[simulation]
-duration = 5.0
-[reference.steering]
-kind = "waypoints"
-waypoints = [[0.0, 0.0], [100.0, 0.0], [100.0, 50.0]]
-[reference.diving]
-kind = "constant"
-value = 10.0
-[[controller]]
-name = "ude-smc"
-steering = { kind = "ude-smc", surface = [0.01, 0.08, 0.05], fin_max_deg = 20.0 }
-diving = { kind = "ude-smc", surface = [10.33, 30.16, -2.19], fin_max_deg = 20.0 }
-[world]
+/// The two-set scene's UDE-SMC following a waypoint path at 10 m over a seabed at 40 m, by
+/// a rock, with an altimeter.
+fn world_scene() -> fathom_scene::Scene {
+    let mut scene = fathom_fixtures::nps_two_sets(5.0);
+    scene.name = "decode-world".into();
+    scene.controllers.truncate(1);
+    scene.reference.steering = Some(fathom_scene::Reference::Waypoints(
+        fathom_scene::WaypointsReference {
+            waypoints: vec![[0.0, 0.0], [100.0, 0.0], [100.0, 50.0]],
+            lookahead: None,
+            acceptance: None,
+            prefilter_omega: None,
+        },
+    ));
+    scene.reference.diving = Some(fathom_scene::Reference::Constant(
+        fathom_scene::ConstantReference {
+            value: fathom_scene::Given::Si(10.0),
+            prefilter_omega: None,
+        },
+    ));
+    scene.world = Some(fathom_fixtures::world(WORLD));
+    scene
+}
+
+/// The world of [`world_scene`], as its `[world]` keys.
+const WORLD: &str = r#"
 seabed = { depth = 40.0 }
 [[world.obstacle]]
 name = "rock"
@@ -133,15 +103,11 @@ name = "alt"
 kind = "altimeter"
 max_range = 60.0
 rate = 5.0
-[output]
-log_rate = 10.0
 "#;
 
 #[test]
 fn a_world_recording_holds_the_seabed_obstacles_rays_and_path() {
-    let scene = SceneSource::new("world.toml", WORLD_SCENE)
-        .parse()
-        .expect("scene");
+    let scene = world_scene();
     let sc = Plan::resolve(&scene).expect("plan");
     let path = std::env::temp_dir().join(format!("fathom-decode-world-{}.rrd", std::process::id()));
     {

@@ -99,7 +99,7 @@ impl SceneSource {
             })?;
             raw.vehicle.definition = Some(SceneSource::new(&path, text).vehicle_file()?);
         }
-        raw.check()
+        raw.check_keys()
             .map_err(|(path, message)| self.error_at(&path, message))?;
         Ok(raw)
     }

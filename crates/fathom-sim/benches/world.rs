@@ -9,22 +9,12 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use fathom_scene::SceneSource;
 use fathom_sim::hull::{HullProfile, HullShape};
 use fathom_sim::world::World;
 
+/// The world around the NPS AUV II: `SEABED`, a wall ahead, a rock off to the side, an
+/// altimeter and a two-beam sonar due every step.
 const WORLD: &str = r#"
-name = "bench"
-[vehicle]
-model = "nps-auv2"
-[plant]
-kind = "nonlinear"
-speed = 1.2
-[simulation]
-duration = 1.0
-[[controller]]
-name = "c"
-[world]
 SEABED
 [[world.obstacle]]
 name = "wall"
@@ -51,13 +41,8 @@ rate = 100.0
 "#;
 
 fn world(seabed: &str) -> World {
-    let text = WORLD.replace("SEABED", seabed);
-    let scene = SceneSource::new("bench.toml", text).parse().expect("scene");
-    World::new(
-        scene.world.as_ref().expect("world"),
-        vec![HullProfile::nps_auv2(5.3, 0.53).shape()],
-    )
-    .expect("world")
+    let spec = fathom_fixtures::world(&WORLD.replace("SEABED", seabed));
+    World::new(&spec, vec![HullProfile::nps_auv2(5.3, 0.53).shape()]).expect("world")
 }
 
 fn step(w: &mut World, k: &mut u64, depth: f64) {
@@ -108,33 +93,14 @@ fn benches(c: &mut Criterion) {
 }
 
 /// The BlueROV2 (vehicle file) resting on a flat seabed, pressed by its net weight.
-const RESTING: &str = r#"
-name = "resting"
-[vehicle]
-model = "file"
-file = "vehicles/bluerov2_heavy.toml"
-params = { rho = 900.0 }
-initial = { z = 4.8731 }
-[plant]
-kind = "nonlinear"
-speed = 0.05
-propeller_rpm = 0.0
-[simulation]
-duration = 1000.0
-step = 0.01
-[[controller]]
-name = "free"
-steering = { kind = "open-loop", times = [0.0], values = [0.0] }
-[world]
-seabed = { depth = 5.0 }
-"#;
+fn resting() -> fathom_scene::Scene {
+    let seabed = fathom_fixtures::world("seabed = { depth = 5.0 }");
+    fathom_fixtures::rov_free(900.0, 4.8731, 0.0, 1000.0, 0.01, seabed)
+}
 
 fn contact_benches(c: &mut Criterion) {
     use fathom_sim::hull::HullParts;
-    let root = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
-    let scene = SceneSource::new(root.join("resting.toml"), RESTING)
-        .parse_with_files(|p| std::fs::read_to_string(p))
-        .expect("scene");
+    let scene = resting();
     let sc = fathom_sim::Plan::resolve(&scene).expect("plan");
     let mut run = fathom_sim::Run::new(&sc, 0).expect("run");
     // Settle first, so every step below is in resting contact.

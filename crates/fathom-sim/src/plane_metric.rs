@@ -239,7 +239,10 @@ mod tests {
         let mut m = metrics();
         m.settling_time = vec![7.0, f64::NAN];
         assert!(PlaneMetric::SettlingTimeMax.of(&m).is_nan());
-        assert_eq!(PlaneMetric::SettlingTimeMean.of(&m).to_bits(), 7.0f64.to_bits());
+        assert_eq!(
+            PlaneMetric::SettlingTimeMean.of(&m).to_bits(),
+            7.0f64.to_bits()
+        );
         m.settling_time.clear();
         assert!(PlaneMetric::SettlingTimeMax.of(&m).is_nan());
         assert!(PlaneMetric::SettlingTimeMean.of(&m).is_nan());

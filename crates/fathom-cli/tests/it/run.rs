@@ -43,17 +43,10 @@ fn readme_first_command_writes_a_recording() {
 
 #[test]
 fn bad_scenes_give_their_expected_errors() {
-    let dir = repo().join("tests/scenes/bad");
-    let expected = std::fs::read_to_string(dir.join("expected.txt")).expect("expected.txt");
-    let mut n = 0;
-    for line in expected
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-    {
-        let parts: Vec<&str> = line.split(" | ").collect();
-        let (file, line_no, words) = (parts[0], parts[1], parts[2]);
-        let path = dir.join(file);
-        let out = run(fathom().arg("run").arg(&path).arg("--quiet"));
+    let corpus = fathom_fixtures::bad_scenes();
+    for bad in &corpus {
+        let (file, path, line_no) = (&bad.file, &bad.path, bad.line);
+        let out = run(fathom().arg("run").arg(path).arg("--quiet"));
         let err = stderr(&out);
         assert_eq!(
             out.status.code(),
@@ -64,16 +57,16 @@ fn bad_scenes_give_their_expected_errors() {
             err.contains(&format!("{}:{line_no}:", path.display())),
             "{file}: names file and line {line_no}:\n{err}"
         );
-        for w in words.split("; ") {
-            assert!(err.contains(w), "{file}: should say `{w}`:\n{err}");
+        for w in &bad.words {
+            assert!(err.contains(w.as_str()), "{file}: should say `{w}`:\n{err}");
         }
         assert!(
             err.contains(" | ") && err.contains('^'),
             "{file}: shows the line:\n{err}"
         );
-        n += 1;
     }
-    assert!(n >= 9);
+    let n = corpus.len();
+    assert!(n >= 27, "the corpus has {n} files");
 }
 
 #[test]

@@ -9,6 +9,7 @@ use serde::Deserialize;
 
 mod controller;
 mod environment;
+mod in_code;
 mod output;
 mod plane_control;
 mod plant;
@@ -20,6 +21,7 @@ mod world;
 
 pub use controller::*;
 pub use environment::*;
+pub use in_code::InvalidKey;
 pub use output::*;
 pub use plane_control::*;
 pub use plant::*;

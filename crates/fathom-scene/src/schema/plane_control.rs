@@ -324,6 +324,15 @@ fn default_integral_ratio() -> f64 {
 }
 
 impl PidTune {
+    /// A design at `crossover` (rad/s) with the default phase margin and integral ratio.
+    pub fn at(crossover: f64) -> Self {
+        Self {
+            crossover,
+            phase_margin_deg: default_phase_margin(),
+            integral_ratio: default_integral_ratio(),
+        }
+    }
+
     fn check(&self, path: &str) -> Check {
         positive(
             &format!("{path}.crossover"),

@@ -79,7 +79,7 @@ impl Scene {
 impl Scene {
     /// Every key in range, and the tables consistent with each other; a failure names the
     /// key path.
-    pub(crate) fn check(&self) -> Check {
+    pub(crate) fn check_keys(&self) -> Check {
         let s = self;
         s.simulation.check()?;
         s.plant.check()?;

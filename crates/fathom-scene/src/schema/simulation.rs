@@ -13,13 +13,13 @@ pub enum IntegratorKind {
     Dopri5,
 }
 
-fn default_step() -> f64 {
+pub(super) fn default_step() -> f64 {
     0.01
 }
-fn default_rtol() -> f64 {
+pub(super) fn default_rtol() -> f64 {
     1e-8
 }
-fn default_atol() -> f64 {
+pub(super) fn default_atol() -> f64 {
     1e-10
 }
 

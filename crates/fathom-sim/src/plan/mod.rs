@@ -225,7 +225,11 @@ fn operating_point(scene: &Scene, trim_n_rpm: Option<f64>) -> (f64, f64, f64) {
 
 impl Plan {
     /// Resolve `scene`; errors name the scene key they are about.
+    ///
+    /// The scene is checked first as parsing checks a file (a scene built in code gets the
+    /// same refusals), then resolved for its vehicle.
     pub fn resolve(scene: &Scene) -> Result<Self, SimError> {
+        scene.check().map_err(|e| scene_err(&e.key, e.message))?;
         scene.vehicle.model.visit(Resolve(scene))
     }
 

@@ -229,17 +229,10 @@ proptest! {
 /// saying the expected words. The CLI's tests check the same files' exit codes.
 #[test]
 fn the_bad_scene_corpus_is_refused_by_the_library_at_its_lines() {
-    let dir = repo().join("tests/scenes/bad");
-    let expected = std::fs::read_to_string(dir.join("expected.txt")).expect("expected.txt");
-    let mut n = 0;
-    for line in expected
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-    {
-        let parts: Vec<&str> = line.split(" | ").collect();
-        let (file, line_no, words) = (parts[0], parts[1], parts[2]);
-        let path = dir.join(file);
-        let source = SceneSource::new(&path, std::fs::read_to_string(&path).expect("scene"));
+    let corpus = fathom_fixtures::bad_scenes();
+    for bad in &corpus {
+        let (file, path) = (&bad.file, &bad.path);
+        let source = SceneSource::new(path, std::fs::read_to_string(path).expect("scene"));
         let err = match source.parse_with_files(|p| std::fs::read_to_string(p)) {
             Err(e) => e,
             Ok(scene) => match Plan::resolve(&scene) {
@@ -249,13 +242,16 @@ fn the_bad_scene_corpus_is_refused_by_the_library_at_its_lines() {
                 Ok(_) => panic!("{file}: resolved, but it should be refused"),
             },
         };
-        let at = err.location.as_ref().map(|l| l.line.to_string());
-        assert_eq!(at.as_deref(), Some(line_no), "{file}: the line of\n{err}");
+        let at = err.location.as_ref().map(|l| l.line);
+        assert_eq!(at, Some(bad.line), "{file}: the line of\n{err}");
         let text = err.to_string();
-        for w in words.split("; ") {
-            assert!(text.contains(w), "{file}: should say `{w}`:\n{text}");
+        for w in &bad.words {
+            assert!(
+                text.contains(w.as_str()),
+                "{file}: should say `{w}`:\n{text}"
+            );
         }
-        n += 1;
     }
+    let n = corpus.len();
     assert!(n >= 27, "the corpus has {n} files");
 }

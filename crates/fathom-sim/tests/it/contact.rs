@@ -15,7 +15,7 @@ fn rov(rho: f64, z0: f64, u0: f64, duration: f64, h: f64, world: &str) -> Plan {
     Plan::resolve(&rov_scene(rho, z0, u0, duration, h, world)).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// The scene of [`rov`], parsed.
+/// The scene of [`rov`].
 fn rov_scene(
     rho: f64,
     z0: f64,
@@ -24,32 +24,7 @@ fn rov_scene(
     h: f64,
     world: &str,
 ) -> fathom_scene::Scene {
-    let text = format!(
-        r#"
-name = "contact"
-[vehicle]
-model = "file"
-file = "vehicles/bluerov2_heavy.toml"
-params = {{ rho = {rho} }}
-initial = {{ z = {z0}, u = {u0} }}
-[plant]
-kind = "nonlinear"
-model = "jacobian"
-speed = 0.05
-propeller_rpm = 0.0
-[simulation]
-duration = {duration}
-step = {h}
-[[controller]]
-name = "free"
-steering = {{ kind = "open-loop", times = [0.0], values = [0.0] }}
-[world]
-{world}
-"#
-    );
-    fathom_scene::SceneSource::new(crate::repo().join("contact.toml"), text)
-        .parse_with_files(|p| std::fs::read_to_string(p))
-        .unwrap_or_else(|e| panic!("{e}"))
+    fathom_fixtures::rov_free(rho, z0, u0, duration, h, fathom_fixtures::world(world))
 }
 
 /// The BlueROV2 box: half length and half height (m), from the vehicle file.
@@ -346,13 +321,11 @@ fn without_thrust_energy_never_increases_across_a_contact() {
 fn a_contact_that_stops_the_nps_auv_ends_the_run_at_its_surge_limit() {
     // NPS AUV II's model holds for u > 0 only (MSS npsauv.m): nose first into a wall, it
     // stops with the model's message, not a NaN.
-    let text = crate::fixed_fins(
-        0.0,
-        30.0,
-        20.0,
-        "[world]\ncontact = { stiffness = 1e6 }\n[[world.obstacle]]\nname = \"wall\"\nposition = [10.0, 0.0, 20.0]\nshape = \"box\"\nhalf_extents = [0.5, 10.0, 10.0]\n",
-    );
-    let (outcome, mem) = crate::run(&crate::scene_text(&text));
+    let mut scene = fathom_fixtures::nps_fixed_fins(0.0, 30.0, 20.0);
+    scene.world = Some(fathom_fixtures::world(
+        "contact = { stiffness = 1e6 }\n[[world.obstacle]]\nname = \"wall\"\nposition = [10.0, 0.0, 20.0]\nshape = \"box\"\nhalf_extents = [0.5, 10.0, 10.0]\n",
+    ));
+    let (outcome, mem) = crate::run(&scene);
     let failure = outcome.failures.first().expect("the run stops").to_string();
     let source = std::error::Error::source(&outcome.failures[0])
         .map(|s| s.to_string())

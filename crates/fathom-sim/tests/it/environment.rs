@@ -1,16 +1,21 @@
 //! Currents in a run: the vehicle drifts with the water, a varying current is the one the
 //! scene describes, and a seeded current is reproducible.
 
-use crate::{fixed_fins, run, scene_text};
+use fathom_fixtures as fixtures;
+use fathom_scene::{ControllerSpec, Scene};
+
+use crate::run;
 
 /// The fixed-fins scene from 20 m for 120 s, logged at 1 Hz, with `current` (a
-/// `current = ...` line, or nothing).
-fn open_loop(current: &str) -> String {
-    fixed_fins(0.0, 120.0, 1.0, &format!("[environment]\n{current}"))
+/// `current = ...` line of `[environment]`, or nothing).
+fn open_loop(current: &str) -> Scene {
+    let mut scene = fixtures::nps_fixed_fins(0.0, 120.0, 1.0);
+    scene.environment = fixtures::environment(current);
+    scene
 }
 
-fn track(text: &str) -> Vec<(f64, fathom_sim::VehicleSample)> {
-    let (outcome, mem) = run(&scene_text(text));
+fn track(scene: &Scene) -> Vec<(f64, fathom_sim::VehicleSample)> {
+    let (outcome, mem) = run(scene);
     assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
     mem.samples
         .iter()
@@ -74,25 +79,12 @@ fn a_gauss_markov_current_is_reproducible_from_its_seed() {
 
 #[test]
 fn pid_gains_designed_by_the_scene_track_the_depth() {
-    let text = r#"
-name = "tuned"
-[vehicle]
-model = "nps-auv2"
-[plant]
-kind = "linear"
-plane = "diving"
-speed = 1.2
-[simulation]
-duration = 300.0
-[reference.diving]
-kind = "steps"
-times = [0.0]
-values = [10.0]
-[[controller]]
-name = "pid-tuned"
-diving = { kind = "pid", tune = { crossover = 0.3 }, fin_max = 0.5 }
-"#;
-    let (outcome, mem) = run(&scene_text(text));
+    let mut pid = ControllerSpec::pid_tuned(0.3);
+    if let ControllerSpec::Pid(p) = &mut pid {
+        p.limits.max = Some(fathom_scene::Given::Si(0.5));
+    }
+    let scene = fixtures::nps_diving(pid, 10.0, 300.0);
+    let (outcome, mem) = run(&scene);
     assert!(outcome.failures.is_empty());
     let z = mem
         .samples

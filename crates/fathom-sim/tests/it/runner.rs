@@ -1,6 +1,6 @@
 use fathom_sim::SimError;
 
-use crate::{repo, run, scene_file, scene_text};
+use crate::{repo, run, scene_file};
 
 #[test]
 fn open_loop_scene_reproduces_the_mss_trajectory() {
@@ -93,28 +93,15 @@ fn every_shipped_scene_parses_and_runs() {
     }
 }
 
-const UNSTABLE: &str = r#"
-name = "unstable"
-[vehicle]
-model = "nps-auv2"
-[plant]
-kind = "linear"
-plane = "diving"
-speed = 1.2
-[simulation]
-duration = 400.0
-[reference.diving]
-kind = "steps"
-times = [0.0]
-values = [5.0]
-[[controller]]
-name = "wrong-sign-pid"
-diving = { kind = "pid", kp = 5.0, ki = 0.0, kd = 0.0, fin_max = 1e9 }
-"#;
+/// The linear diving plane under a PID of the wrong sign: it diverges.
+fn unstable() -> fathom_scene::Scene {
+    let pid = fathom_scene::ControllerSpec::pid(5.0, 0.0, 0.0).with_input_max(1e9);
+    fathom_fixtures::nps_diving(pid, 5.0, 400.0)
+}
 
 #[test]
 fn a_diverging_run_stops_with_its_time_and_state_and_keeps_its_samples() {
-    let (outcome, mem) = run(&scene_text(UNSTABLE));
+    let (outcome, mem) = run(&unstable());
     let f = outcome.failures.first().expect("it diverges");
     match f {
         SimError::Diverged {
@@ -140,9 +127,9 @@ fn a_diverging_run_stops_with_its_time_and_state_and_keeps_its_samples() {
 
 #[test]
 fn a_speed_the_vehicle_cannot_trim_at_names_the_key() {
-    let text = UNSTABLE.replace("speed = 1.2", "speed = 2.5");
-    let err =
-        fathom_sim::Plan::resolve(&scene_text(&text)).expect_err("2.5 m/s is beyond the propeller");
+    let mut scene = unstable();
+    scene.plant.speed = Some(2.5);
+    let err = fathom_sim::Plan::resolve(&scene).expect_err("2.5 m/s is beyond the propeller");
     match err {
         SimError::Trim { key, source } => {
             assert_eq!(key, "plant.speed");

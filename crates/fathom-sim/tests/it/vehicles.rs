@@ -9,37 +9,40 @@ use fathom_model::vehicles::otter::{OtterCommand, OtterState};
 use fathom_model::{BuiltIn, Current, ModelError, Otter, OtterParams, Physics, Plane, Vehicle};
 use fathom_sim::{Plan, SimError};
 
+use fathom_scene::{
+    ControllerSet, PlantSpec, Scene, Schedule, SimulationSpec, VehicleKind, VehicleSpec,
+};
+
 use crate::{run, scene_file, scene_text};
 
-const OPEN_LOOP: &str = r#"
-name = "otter-test"
-[vehicle]
-model = "otter"
-params = { mp = 10.0, xp = 0.1, yp = 0.05, zp = -0.3 }
-initial = { u = 1.0 }
-[plant]
-kind = "nonlinear"
-speed = 1.5
-propeller_rpm = 700.0
-[simulation]
-duration = 20.0
-step = 0.05
-control_period = 0.05
-[environment.current]
-speed = 0.2
-direction_deg = 45.0
-[[controller]]
-name = "open-loop"
-[controller.schedule]
-n1 = { times = [0.0, 10.0], values = [80.0, 40.0] }
-n2 = { times = [0.0, 10.0], values = [60.0, 110.0] }
-[output]
-log_rate = 20.0
-"#;
+/// The Otter with a payload on a shaft-speed schedule (rad/s) from 1 m/s, in a current of
+/// 0.2 m/s towards north-east, for 20 s at a 0.05 s step, logged at 20 Hz.
+fn open_loop() -> Scene {
+    let mut vehicle = VehicleSpec::new(VehicleKind::Otter);
+    for (k, v) in [("mp", 10.0), ("xp", 0.1), ("yp", 0.05), ("zp", -0.3)] {
+        vehicle.params.insert(k.into(), v);
+    }
+    vehicle.initial.u = Some(1.0);
+    let mut plant = PlantSpec::nonlinear(1.5);
+    plant.propeller_rpm = Some(700.0);
+    let mut sim = SimulationSpec::new(20.0);
+    sim.step = 0.05;
+    sim.control_period = Some(0.05);
+    let mut set = ControllerSet::new("open-loop");
+    for (name, values) in [("n1", [80.0, 40.0]), ("n2", [60.0, 110.0])] {
+        let times = vec![0.0, 10.0];
+        let values = values.to_vec();
+        set.schedule.insert(name.into(), Schedule { times, values });
+    }
+    let mut scene = Scene::new("otter-test", vehicle, plant, sim).with_set(set);
+    scene.environment.current = Some(fathom_fixtures::current(0.2, 45.0));
+    scene.output.log_rate = 20.0;
+    fathom_fixtures::checked(scene)
+}
 
 #[test]
 fn an_open_loop_otter_scene_is_the_models_rk4_trajectory() {
-    let (outcome, mem) = run(&scene_text(OPEN_LOOP));
+    let (outcome, mem) = run(&open_loop());
     assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
     // The same motion integrated here, from the floating rest attitude the runner starts
     // the vessel in, moving with the current in sway (the components the scene does not set).
@@ -125,13 +128,13 @@ fn the_otter_heading_autopilots_track_their_turns() {
 /// only fills what the scene leaves out).
 #[test]
 fn an_open_loop_scene_needs_no_trim_speed() {
-    let without = OPEN_LOOP.replace("speed = 1.5\n", "");
-    assert_ne!(without, OPEN_LOOP);
-    let plan = Plan::resolve(&scene_text(&without)).expect("runs without a speed");
+    let mut without = open_loop();
+    without.plant.speed = None;
+    let plan = Plan::resolve(&without).expect("runs without a speed");
     assert!(!plan.has_nominal, "no trim is made");
-    let (outcome, mem) = run(&scene_text(&without));
+    let (outcome, mem) = run(&without);
     assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
-    let (_, with) = run(&scene_text(OPEN_LOOP));
+    let (_, with) = run(&open_loop());
     let vehicle = |m: &fathom_sim::MemoryRecorder| -> Vec<_> {
         m.samples.iter().map(|(_, s)| s.vehicle).collect()
     };
@@ -141,11 +144,10 @@ fn an_open_loop_scene_needs_no_trim_speed() {
         "the same motion with and without a speed"
     );
     // Its propeller from the initial `n_rpm` instead of `propeller_rpm`: the same run.
-    let n_rpm = without.replace("propeller_rpm = 700.0\n", "").replace(
-        "initial = { u = 1.0 }",
-        "initial = { u = 1.0, n_rpm = 700.0 }",
-    );
-    let (_, by_state) = run(&scene_text(&n_rpm));
+    let mut n_rpm = without.clone();
+    n_rpm.plant.propeller_rpm = None;
+    n_rpm.vehicle.initial.n_rpm = Some(700.0);
+    let (_, by_state) = run(&n_rpm);
     assert!(
         vehicle(&by_state) == vehicle(&with),
         "n_rpm stands in for propeller_rpm"
@@ -155,12 +157,17 @@ fn an_open_loop_scene_needs_no_trim_speed() {
 /// What a trim would fill is asked for at `[plant]`, saying what uses it.
 #[test]
 fn a_scene_that_uses_a_trim_is_refused_without_a_speed() {
-    let without = OPEN_LOOP.replace("speed = 1.5\n", "");
-    for (edit, uses) in [
-        (("initial = { u = 1.0 }", ""), "the initial speed `u`"),
-        (("propeller_rpm = 700.0\n", ""), "the propeller"),
+    let mut without = open_loop();
+    without.plant.speed = None;
+    let mut no_u = without.clone();
+    no_u.vehicle.initial.u = None;
+    let mut no_propeller = without.clone();
+    no_propeller.plant.propeller_rpm = None;
+    for (scene, uses) in [
+        (no_u, "the initial speed `u`"),
+        (no_propeller, "the propeller"),
     ] {
-        let (key, message) = refused(&without.replace(edit.0, edit.1));
+        let (key, message) = refused_scene(&scene);
         assert_eq!(key, "plant.speed");
         assert!(message.contains(uses), "{message}");
     }
@@ -174,9 +181,14 @@ fn a_scene_that_uses_a_trim_is_refused_without_a_speed() {
     );
 }
 
-/// The key and message of a scene the plan refuses at a key.
+/// The key and message of a scene file the plan refuses at a key.
 fn refused(text: &str) -> (String, String) {
-    match Plan::resolve(&scene_text(text)) {
+    refused_scene(&scene_text(text))
+}
+
+/// The key and message of a scene the plan refuses at a key.
+fn refused_scene(scene: &Scene) -> (String, String) {
+    match Plan::resolve(scene) {
         Err(e) if e.key().is_some() => (e.key().unwrap_or_default().to_owned(), e.what()),
         other => panic!("expected an error at a scene key, got {other:?}"),
     }

@@ -5,23 +5,25 @@ use fathom_sim::SimError;
 use fathom_sim::hull::{HullProfile, HullShape};
 use fathom_sim::world::World;
 
-use crate::{fixed_fins, run, scene_text};
+use crate::run;
 
 /// The fixed-fins scene with the stern plane at `stern_deg` (+10: a dive of about 20 deg),
-/// logged every step, with `world`.
-fn dive(stern_deg: f64, duration: f64, world: &str) -> String {
-    fixed_fins(stern_deg, duration, 100.0, world)
+/// logged every step, in the world of the `[world]` keys `world`.
+fn dive(stern_deg: f64, duration: f64, world: &str) -> fathom_scene::Scene {
+    let mut scene = fathom_fixtures::nps_fixed_fins(stern_deg, duration, 100.0);
+    scene.world = Some(fathom_fixtures::world(world));
+    scene
 }
 
 #[test]
 fn a_dive_into_a_flat_seabed_touches_it_when_the_hull_reaches_it() {
     let depth = 30.0;
-    let (outcome, mem) = run(&scene_text(&dive(
+    let (outcome, mem) = run(&dive(
         10.0,
         200.0,
         // Recorded, not pushed back: this is the event's timing on the exact hull.
-        &format!("[world]\non_collision = \"record\"\nseabed = {{ depth = {depth} }}"),
-    )));
+        &format!("on_collision = \"record\"\nseabed = {{ depth = {depth} }}"),
+    ));
     let m = &outcome.metrics[0];
     let contact = m
         .collisions
@@ -69,11 +71,11 @@ fn a_dive_into_a_flat_seabed_touches_it_when_the_hull_reaches_it() {
 
 #[test]
 fn a_collision_can_end_the_run_and_keeps_what_was_recorded() {
-    let (outcome, mem) = run(&scene_text(&dive(
+    let (outcome, mem) = run(&dive(
         10.0,
         200.0,
-        "[world]\non_collision = \"stop\"\nseabed = { depth = 30.0 }",
-    )));
+        "on_collision = \"stop\"\nseabed = { depth = 30.0 }",
+    ));
     match outcome.failures.as_slice() {
         [SimError::Collision { object, t_secs, .. }] => {
             assert_eq!(object, "seabed");
@@ -174,7 +176,6 @@ fn sensors_update_at_their_rate_and_their_noise_is_seeded() {
 fn a_vehicle_running_at_an_obstacle_sees_it_and_reports_hitting_it() {
     // Level at 20 m, heading north at 1.2 m/s: a wall 40 m ahead, a rock off to the side.
     let world = r#"
-[world]
 seabed = { depth = 100.0 }
 [[world.obstacle]]
 name = "wall"
@@ -194,7 +195,7 @@ beams = 3
 fov_deg = 20.0
 rate = 5.0
 "#;
-    let (outcome, mem) = run(&scene_text(&dive(0.0, 60.0, world)));
+    let (outcome, mem) = run(&dive(0.0, 60.0, world));
     let hits: Vec<&str> = outcome.metrics[0]
         .collisions
         .iter()
