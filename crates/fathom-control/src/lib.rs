@@ -26,7 +26,9 @@
 //! # Ok::<(), fathom_control::ControlError>(())
 //! ```
 
+pub mod angle;
 mod error;
+pub mod guidance;
 pub mod pid;
 pub mod plant;
 pub mod prefilter;

@@ -5,6 +5,7 @@
 #![allow(missing_docs, reason = "tests")]
 
 mod controllers;
+mod guidance;
 mod riccati;
 
 use fathom_control::Plant;
