@@ -31,6 +31,7 @@
 pub mod actuated;
 pub mod actuator;
 pub mod added_mass;
+pub mod allocation;
 pub mod coriolis;
 pub mod crossflow;
 pub mod current;

@@ -3,6 +3,7 @@
 
 #![allow(missing_docs, reason = "test helpers")]
 
+mod allocation;
 mod corrections;
 mod file_vehicle;
 mod integrators;
