@@ -49,6 +49,7 @@ pub mod rigid_body;
 pub mod state;
 pub mod vehicle;
 pub mod vehicles;
+pub mod waves;
 
 pub use actuated::Actuated;
 pub use current::{Current, GaussMarkov};

@@ -12,6 +12,7 @@ mod otter;
 mod params;
 mod properties;
 mod reference;
+mod waves;
 
 use std::path::PathBuf;
 

@@ -1,0 +1,78 @@
+//! The wave spectra against MSS (`tests/reference/wave_spectrum_latest.csv`: all 8 types,
+//! 26 parameter sets, 200 frequencies each): every density within 1e-9 relative, the
+//! underflowed ends exactly 0; a JONSWAP gamma MSS would replace is refused instead.
+
+use fathom_model::waves::Spectrum;
+
+use crate::Table;
+
+fn spectrum(kind: u8, p: [f64; 3]) -> Spectrum {
+    match kind {
+        1 => Spectrum::Bretschneider { a: p[0], b: p[1] },
+        2 => Spectrum::PiersonMoskowitz { v_wind20: p[0] },
+        3 => Spectrum::IttcT0 { hs: p[0], t0: p[1] },
+        4 => Spectrum::IttcT1 { hs: p[0], t1: p[1] },
+        5 => Spectrum::IttcTz { hs: p[0], tz: p[1] },
+        6 => Spectrum::JonswapFetch {
+            v_wind10: p[0],
+            fetch: p[1],
+        },
+        // MSS: 0 asks for DNV's gamma, a value outside [1, 7] is replaced by it (warned).
+        7 => Spectrum::Jonswap {
+            hs: p[0],
+            w0: p[1],
+            gamma: (1.0..=7.0).contains(&p[2]).then_some(p[2]),
+        },
+        _ => Spectrum::Torsethaugen { hs: p[0], w0: p[1] },
+    }
+}
+
+#[test]
+fn every_spectrum_equals_mss() {
+    let t = Table::read("wave_spectrum_latest.csv");
+    let c = |n: &str| t.col(n);
+    let mut sets = 0;
+    let mut worst: f64 = 0.0;
+    for chunk in t.rows.chunk_by(|a, b| a[..4] == b[..4]) {
+        let r0 = &chunk[0];
+        let kind = r0[c("type")] as u8;
+        let s = spectrum(kind, [r0[c("p1")], r0[c("p2")], r0[c("p3")]]);
+        let w: Vec<f64> = chunk.iter().map(|r| r[c("w")]).collect();
+        let got = s.density(&w).expect("a valid spectrum");
+        for (r, g) in chunk.iter().zip(&got) {
+            let want = r[c("S")];
+            if want == 0.0 {
+                assert_eq!(
+                    g.to_bits(),
+                    0f64.to_bits(),
+                    "type {kind}: S underflows to 0 at w = {}",
+                    r[c("w")]
+                );
+                continue;
+            }
+            let rel = ((g - want) / want).abs();
+            worst = worst.max(rel);
+            assert!(
+                rel <= 1e-9,
+                "type {kind} at w = {}: {g:e} vs MSS {want:e}",
+                r[c("w")]
+            );
+        }
+        sets += 1;
+    }
+    assert_eq!(sets, 26);
+    assert!(worst <= 1e-9);
+}
+
+#[test]
+fn a_gamma_mss_would_replace_is_refused() {
+    let s = Spectrum::Jonswap {
+        hs: 2.0,
+        w0: 0.9,
+        gamma: Some(8.0),
+    };
+    let err = s.density(&[0.5, 1.0]).expect_err("gamma 8");
+    assert_eq!(err.name, "gamma");
+    let negative = Spectrum::IttcTz { hs: -1.0, tz: 8.0 };
+    assert!(negative.density(&[1.0]).is_err());
+}
