@@ -83,7 +83,7 @@ pub struct SpectrumError {
     pub expected: &'static str,
 }
 
-fn positive(name: &'static str, value: f64) -> Result<f64, SpectrumError> {
+pub(super) fn positive(name: &'static str, value: f64) -> Result<f64, SpectrumError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
@@ -216,3 +216,6 @@ fn ittc(
     let (hs, t) = (positive("Hs", hs)?, positive(name, t)?);
     Ok(pm_form(a * hs.powf(2.0) / t.powf(4.0), b / t.powf(4.0), w))
 }
+
+mod directional;
+pub use directional::{DirectionalSea, SeaSpectrum, directional};

@@ -76,3 +76,64 @@ fn a_gamma_mss_would_replace_is_refused() {
     let negative = Spectrum::IttcTz { hs: -1.0, tz: 8.0 };
     assert!(negative.density(&[1.0]).is_err());
 }
+
+/// MSS's directional seas (`tests/reference/wave_directional_latest.csv`: 'Modified PM'
+/// without spreading, JONSWAP over 12 directions, Torsethaugen over 16), from the uniform
+/// draws MSS made: frequencies, directions, spectrum, spreading and amplitudes within 1e-9.
+#[test]
+fn every_directional_sea_equals_mss() {
+    use fathom_model::waves::{SeaSpectrum, directional};
+    let t = Table::read("wave_directional_latest.csv");
+    let c = |n: &str| t.col(n);
+    let mut cases = 0;
+    for rows in t.rows.chunk_by(|a, b| a[c("case")] == b[c("case")]) {
+        let r0 = &rows[0];
+        let spectrum = match r0[c("spectrum")] as u8 {
+            1 => SeaSpectrum::ModifiedPm,
+            2 => SeaSpectrum::Jonswap {
+                gamma: Some(r0[c("gamma")]),
+            },
+            _ => SeaSpectrum::Torsethaugen,
+        };
+        let n = r0[c("numFreqIntervals")] as usize;
+        let spread = r0[c("spreadingFlag")] > 0.5;
+        let n_mu = r0[c("numDirections")] as usize;
+        // MSS's draws: the directions' (row i = 1 of each j) first, then the frequencies'.
+        let mut draws: Vec<f64> = Vec::new();
+        if spread {
+            draws.extend(rows[..n_mu].iter().map(|r| r[c("u_mu")]));
+        }
+        draws.extend(rows.iter().step_by(n_mu).map(|r| r[c("u_omega")]));
+        let mut next = draws.into_iter();
+        let sea = directional(
+            spectrum,
+            r0[c("Hs")],
+            r0[c("w0")],
+            n,
+            r0[c("omegaMax")],
+            spread.then_some(n_mu),
+            || next.next().expect("a draw"),
+        )
+        .expect("a sea");
+        for r in rows {
+            let (i, j) = (r[c("i")] as usize - 1, r[c("j")] as usize - 1);
+            for (name, got) in [
+                ("Omega", sea.omega[i]),
+                ("mu", sea.mu[j]),
+                ("S", sea.s[i]),
+                ("M", sea.m[j]),
+                ("S_M", sea.s_m[i][j]),
+                ("Amp", sea.amp[i][j]),
+            ] {
+                let want = r[c(name)];
+                let tol = 1e-9 * want.abs().max(1e-300);
+                assert!(
+                    (got - want).abs() <= tol,
+                    "case {cases}: {name}[{i}, {j}] = {got:e}, MSS {want:e}"
+                );
+            }
+        }
+        cases += 1;
+    }
+    assert_eq!(cases, 3);
+}
