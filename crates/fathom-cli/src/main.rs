@@ -16,6 +16,7 @@ mod check_vehicle;
 mod eval;
 mod failure;
 mod figures;
+mod gnc;
 mod linearize;
 mod run;
 mod sweep;
@@ -36,6 +37,7 @@ use crate::failure::Failure;
     fathom scenes\n  \
     fathom eval --vehicle nps-auv2 --input tests/reference/npsauv_xdot.csv > xdot.csv\n  \
     fathom eval --vehicle remus100 --input states.csv --corrected\n  \
+    fathom gnc wave-spectrum --input tests/reference/wave_spectrum_latest.csv > mine.csv\n  \
     fathom linearize --vehicle nps-auv2 --speed 1.2 --json\n  \
     fathom validate --vehicle nps-auv2 --speed 0.8,1.2,1.8 --plots plots/\n  \
     fathom check-vehicle --vehicle remus100\n  \
@@ -51,6 +53,7 @@ enum Command {
     Run(run::RunArgs),
     Scenes(run::ScenesArgs),
     Eval(eval::EvalArgs),
+    Gnc(gnc::GncArgs),
     Linearize(linearize::LinearizeArgs),
     Validate(validate::ValidateArgs),
     CheckVehicle(check_vehicle::CheckVehicleArgs),
@@ -64,6 +67,7 @@ fn main() -> ExitCode {
         Command::Run(args) => run::run(&args),
         Command::Scenes(args) => run::scenes(&args),
         Command::Eval(args) => eval::run(&args),
+        Command::Gnc(args) => gnc::run(&args),
         Command::Linearize(args) => linearize::run(&args),
         Command::Validate(args) => validate::run(&args),
         Command::CheckVehicle(args) => check_vehicle::run(&args),

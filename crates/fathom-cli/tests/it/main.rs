@@ -3,6 +3,7 @@
 #![allow(missing_docs, reason = "test helpers")]
 
 mod eval;
+mod gnc;
 mod linearize;
 mod paper_tables;
 mod props;

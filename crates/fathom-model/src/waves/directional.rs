@@ -92,7 +92,10 @@ pub fn directional(
         SeaSpectrum::Torsethaugen => Spectrum::Torsethaugen { hs, w0 },
     };
     let s = spec.density(&omega)?;
-    let s_m: Vec<Vec<f64>> = s.iter().map(|si| m.iter().map(|mj| si * mj).collect()).collect();
+    let s_m: Vec<Vec<f64>> = s
+        .iter()
+        .map(|si| m.iter().map(|mj| si * mj).collect())
+        .collect();
     let amp = s_m
         .iter()
         .map(|row| row.iter().map(|v| (2.0 * v * d_w * d_mu).sqrt()).collect())

@@ -86,7 +86,10 @@ fn every_directional_sea_equals_mss() {
     let t = Table::read("wave_directional_latest.csv");
     let c = |n: &str| t.col(n);
     let mut cases = 0;
-    for rows in t.rows.chunk_by(|a, b| a[c("case")] == b[c("case")]) {
+    for rows in t
+        .rows
+        .chunk_by(|a, b| a[c("case")].to_bits() == b[c("case")].to_bits())
+    {
         let r0 = &rows[0];
         let spectrum = match r0[c("spectrum")] as u8 {
             1 => SeaSpectrum::ModifiedPm,
