@@ -75,6 +75,7 @@ fn world_scene() -> fathom_scene::Scene {
     scene.reference.steering = Some(fathom_scene::Reference::Waypoints(
         fathom_scene::WaypointsReference {
             waypoints: vec![[0.0, 0.0], [100.0, 0.0], [100.0, 50.0]],
+            law: fathom_scene::WaypointLaw::Los,
             lookahead: None,
             acceptance: None,
             prefilter_omega: None,

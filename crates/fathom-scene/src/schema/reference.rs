@@ -190,17 +190,95 @@ impl<'de> Deserialize<'de> for SineReference {
 }
 
 /// `kind = "waypoints"`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct WaypointsReference {
     /// The path's points `[north, east]` (m).
     pub waypoints: Vec<[f64; 2]>,
+    /// The guidance law and its gain.
+    pub law: WaypointLaw,
     /// Lookahead distance (m); default twice the hull length.
     pub lookahead: Option<f64>,
-    /// Radius of acceptance around each waypoint (m); default the lookahead.
+    /// `los`: radius of acceptance around each waypoint (m); `ilos`, `alos`: the
+    /// along-track distance left at which the next segment starts (MSS's `R_switch`).
+    /// Default the lookahead.
     pub acceptance: Option<f64>,
     /// Bandwidth of the prefilter (rad/s).
     pub prefilter_omega: Option<f64>,
+}
+
+/// How a waypoint path is followed (`law`, with that law's gain).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WaypointLaw {
+    /// `los` (default): lookahead LOS on the course, `chi_d = pi_p - atan(y_e / Delta)`
+    /// (Fossen 2021, eq. 12.79), switching within `acceptance` of a waypoint or past it.
+    Los,
+    /// `ilos`: MSS's integral LOS (`ILOSpsi.m`) with integral gain `kappa`.
+    Ilos {
+        /// Integral gain (>= 0).
+        kappa: f64,
+    },
+    /// `alos`: MSS's adaptive LOS (`ALOSpsi.m`) with adaptation gain `gamma_h`.
+    Alos {
+        /// Adaptation gain (>= 0).
+        gamma_h: f64,
+    },
+}
+
+/// The names `law` takes.
+#[derive(Deserialize)]
+#[serde(rename_all = "kebab-case")]
+enum LawName {
+    Los,
+    Ilos,
+    Alos,
+}
+
+impl<'de> Deserialize<'de> for WaypointsReference {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let mut t = Parts::read(d)?;
+        let name: LawName = t.take("law", || Some(LawName::Los))?;
+        let (kappa, gamma_h): (Option<f64>, Option<f64>) = (t.opt("kappa")?, t.opt("gamma_h")?);
+        let law = match (name, kappa, gamma_h) {
+            (LawName::Los, None, None) => WaypointLaw::Los,
+            (LawName::Ilos, Some(kappa), None) => WaypointLaw::Ilos { kappa },
+            (LawName::Alos, None, Some(gamma_h)) => WaypointLaw::Alos { gamma_h },
+            (LawName::Ilos, None, _) => {
+                return Err(D::Error::custom(
+                    "`law`: law = \"ilos\" needs its integral gain `kappa`",
+                ));
+            }
+            (LawName::Alos, _, None) => {
+                return Err(D::Error::custom(
+                    "`law`: law = \"alos\" needs its adaptation gain `gamma_h`",
+                ));
+            }
+            (_, Some(_), _) => {
+                return Err(D::Error::custom("`kappa`: only law = \"ilos\" has `kappa`"));
+            }
+            (_, _, Some(_)) => {
+                return Err(D::Error::custom(
+                    "`gamma_h`: only law = \"alos\" has `gamma_h`",
+                ));
+            }
+        };
+        let spec = Self {
+            waypoints: t.take("waypoints", || None)?,
+            law,
+            lookahead: t.opt("lookahead")?,
+            acceptance: t.opt("acceptance")?,
+            prefilter_omega: t.opt("prefilter_omega")?,
+        };
+        t.finish(&[
+            "waypoints",
+            "law",
+            "kappa",
+            "gamma_h",
+            "lookahead",
+            "acceptance",
+            "prefilter_omega",
+        ])?;
+        Ok(spec)
+    }
 }
 
 /// `kind = "altitude"`.
@@ -372,6 +450,19 @@ fn waypoints(path: &str, r: &WaypointsReference) -> Check {
         if let Some(v) = v {
             positive(&format!("{path}.{k}"), v, k)?;
         }
+    }
+    let gain = match r.law {
+        WaypointLaw::Los => None,
+        WaypointLaw::Ilos { kappa } => Some(("kappa", kappa)),
+        WaypointLaw::Alos { gamma_h } => Some(("gamma_h", gamma_h)),
+    };
+    if let Some((k, v)) = gain
+        && !(v.is_finite() && v >= 0.0)
+    {
+        return Err((
+            format!("{path}.{k}"),
+            format!("must be a finite number >= 0, got {v}"),
+        ));
     }
     Ok(())
 }

@@ -26,8 +26,8 @@ use fathom_scene::{CurrentSpec, InitialState, Plane, Scene, SimulationSpec};
 pub use controllers::PlaneDesign;
 pub use models::plant_of;
 pub use parts::{
-    Initial, PlanePlan, ReferenceSource, Schedule, SetPlan, Station, Stepper, TimeReference,
-    WorldPlan,
+    Initial, PathLaw, PlanePlan, ReferenceSource, Schedule, SetPlan, Station, Stepper,
+    TimeReference, WorldPlan,
 };
 pub use perturb::perturb_plant;
 pub use vehicle::vehicle_of;
@@ -295,9 +295,10 @@ impl Plan {
                     .iter()
                     .map(|(i, s)| (*i, Schedule::of(s)))
                     .collect();
-                parts::set_plan(scene, set, designs, &input_limit, schedules, hull_length)
+                let sizes = (hull_length, clock.control_period);
+                parts::set_plan(scene, set, designs, &input_limit, schedules, sizes)
             })
-            .collect();
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
             input_limit,
             sets,

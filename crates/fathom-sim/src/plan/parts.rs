@@ -6,7 +6,7 @@ use fathom_model::integrators::{Dopri5, Rk4};
 use fathom_model::{Integrator, ModelError, PerPlane, Plane, StateVector};
 use fathom_scene::{
     CollisionAction, ControllerSet, InitialState, IntegratorKind, PrefilterStart, Reference, Scene,
-    SimulationSpec, WorldSpec,
+    SimulationSpec, WaypointLaw, WorldSpec,
 };
 
 use super::controllers::PlaneDesign;
@@ -148,6 +148,18 @@ impl TimeReference {
     }
 }
 
+/// How a waypoint path is followed: fathom's lookahead LOS, or one of MSS's laws made on
+/// the path at the control period, in its initial state.
+#[derive(Debug, Clone)]
+pub enum PathLaw {
+    /// Lookahead LOS with a radius of acceptance (`crate::guidance::Los`).
+    Los,
+    /// MSS's integral LOS.
+    Ilos(fathom_control::guidance::IlosPsi),
+    /// MSS's adaptive LOS.
+    Alos(fathom_control::guidance::AlosPsi),
+}
+
 /// Where a plane's raw reference comes from.
 #[derive(Debug, Clone)]
 pub enum ReferenceSource {
@@ -163,6 +175,8 @@ pub enum ReferenceSource {
         lookahead: f64,
         /// Radius of acceptance (m).
         acceptance: f64,
+        /// The law, made on the path (a run steps its own copy).
+        law: PathLaw,
     },
     /// Terrain following: hold `altitude` (m) on the altimeter `sensor` (default the first).
     Altitude {
@@ -224,16 +238,40 @@ impl WorldPlan {
     }
 }
 
-/// The reference source of `plane`: the lookahead's default twice the hull length.
-fn reference_source(reference: Option<&Reference>, hull_length: f64) -> ReferenceSource {
-    match reference {
+/// The reference source of `plane`: the lookahead's default twice the hull length; an
+/// MSS law made on the path at the control period `period` (s).
+fn reference_source(
+    reference: Option<&Reference>,
+    hull_length: f64,
+    period: f64,
+) -> Result<ReferenceSource, SimError> {
+    use fathom_control::guidance::{AlosPsi, IlosPsi};
+    Ok(match reference {
         None => ReferenceSource::Hold,
         Some(Reference::Waypoints(r)) => {
             let lookahead = r.lookahead.unwrap_or(2.0 * hull_length);
+            let acceptance = r.acceptance.unwrap_or(lookahead);
+            let path = r.waypoints.clone();
+            let key = if r.acceptance.is_some() {
+                "reference.steering.acceptance"
+            } else {
+                "reference.steering.waypoints"
+            };
+            let err = |e: fathom_control::guidance::GuidanceError| scene_err(key, e.to_string());
+            let law = match r.law {
+                WaypointLaw::Los => PathLaw::Los,
+                WaypointLaw::Ilos { kappa } => PathLaw::Ilos(
+                    IlosPsi::new(path, lookahead, kappa, period, acceptance).map_err(err)?,
+                ),
+                WaypointLaw::Alos { gamma_h } => PathLaw::Alos(
+                    AlosPsi::new(path, lookahead, gamma_h, period, acceptance).map_err(err)?,
+                ),
+            };
             ReferenceSource::Waypoints {
                 waypoints: r.waypoints.clone(),
                 lookahead,
-                acceptance: r.acceptance.unwrap_or(lookahead),
+                acceptance,
+                law,
             }
         }
         Some(Reference::Altitude(r)) => ReferenceSource::Altitude {
@@ -241,19 +279,20 @@ fn reference_source(reference: Option<&Reference>, hull_length: f64) -> Referenc
             sensor: r.sensor.clone(),
         },
         Some(other) => ReferenceSource::Time(TimeReference(other.clone())),
-    }
+    })
 }
 
 /// Controller set `ci` of `scene` with its designs, the default input limits
-/// `input_limit` and the channel-resolved `schedules`.
+/// `input_limit` and the channel-resolved `schedules`, its guidance at the control
+/// period `period` (s).
 pub(super) fn set_plan(
     scene: &Scene,
     set: &ControllerSet,
     mut designs: PerPlane<Option<PlaneDesign>>,
     input_limit: &PerPlane<f64>,
     schedules: Vec<(usize, Schedule)>,
-    hull_length: f64,
-) -> SetPlan {
+    (hull_length, period): (f64, f64),
+) -> Result<SetPlan, SimError> {
     let mut planes = PerPlane::default();
     for plane in Plane::ALL {
         let (Some(spec), Some(design)) = (set.plane(plane), designs[plane].take()) else {
@@ -274,7 +313,7 @@ pub(super) fn set_plan(
                     .rate_deg
                     .map_or(f64::INFINITY, f64::to_radians),
             },
-            reference: reference_source(reference, hull_length),
+            reference: reference_source(reference, hull_length, period)?,
             omega: reference
                 .and_then(Reference::prefilter_omega)
                 .unwrap_or(default_omega),
@@ -283,7 +322,7 @@ pub(super) fn set_plan(
             sway: prefilter.sway,
         });
     }
-    SetPlan {
+    Ok(SetPlan {
         name: set.name.clone(),
         planes,
         schedules,
@@ -294,7 +333,7 @@ pub(super) fn set_plan(
             ki: st.ki,
             kd: st.kd,
         }),
-    }
+    })
 }
 
 /// The waypoint path in NED at the constant depth reference (or the initial depth); empty

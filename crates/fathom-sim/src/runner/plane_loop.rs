@@ -9,11 +9,12 @@ use fathom_model::Plane;
 use nalgebra::{RowVector3, Vector3};
 
 use crate::SimError;
-use crate::guidance::{Los, altitude_depth};
+use crate::guidance::{Los, altitude_depth, wrap};
 use crate::metrics::{CrossTrackAccumulator, PlaneAccumulator};
-use crate::plan::{Plan, PlanePlan, ReferenceSource, TimeReference};
+use crate::plan::{PathLaw, Plan, PlanePlan, ReferenceSource, TimeReference};
 use crate::recorder::{PlaneSample, VehicleSample};
 use crate::world::World;
+use fathom_control::guidance::{AlosPsi, IlosPsi};
 
 /// Where a plane's raw reference comes from, at run time.
 enum Guidance {
@@ -21,6 +22,10 @@ enum Guidance {
     Time(Option<TimeReference>),
     /// Line-of-sight steering along waypoints.
     Los(Los),
+    /// MSS's integral LOS along waypoints.
+    Ilos(IlosPsi),
+    /// MSS's adaptive LOS along waypoints.
+    Alos(AlosPsi),
     /// Terrain following: altitude (m) on the ray `ray` of the world's ranges.
     Altitude { altitude: f64, ray: usize },
 }
@@ -34,7 +39,12 @@ impl Guidance {
                 waypoints,
                 lookahead,
                 acceptance,
-            } => Guidance::Los(Los::new(waypoints.clone(), *lookahead, *acceptance)),
+                law,
+            } => match law {
+                PathLaw::Los => Guidance::Los(Los::new(waypoints.clone(), *lookahead, *acceptance)),
+                PathLaw::Ilos(l) => Guidance::Ilos(l.clone()),
+                PathLaw::Alos(l) => Guidance::Alos(l.clone()),
+            },
             ReferenceSource::Altitude { altitude, sensor } => Guidance::Altitude {
                 altitude: *altitude,
                 ray: world
@@ -214,6 +224,23 @@ impl PlaneLoop {
                     let psi_d = los.heading(v.eta[0], v.eta[1], v.eta[5]);
                     around.cross_track.add(los.cross_track(v.eta[0], v.eta[1]));
                     psi_d
+                }
+                None => self.y_ref,
+            },
+            // MSS's laws give an unwrapped heading; it is taken within pi of the vehicle's.
+            Guidance::Ilos(law) => match around.vehicle {
+                Some(v) => {
+                    let o = law.step(v.eta[0], v.eta[1]);
+                    around.cross_track.add(o.y_e);
+                    v.eta[5] + wrap(o.angle - v.eta[5])
+                }
+                None => self.y_ref,
+            },
+            Guidance::Alos(law) => match around.vehicle {
+                Some(v) => {
+                    let o = law.step(v.eta[0], v.eta[1]);
+                    around.cross_track.add(o.y_e);
+                    v.eta[5] + wrap(o.psi_ref - v.eta[5])
                 }
                 None => self.y_ref,
             },

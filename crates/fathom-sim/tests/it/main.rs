@@ -7,6 +7,7 @@
 mod bad_input;
 mod contact;
 mod environment;
+mod guidance_laws;
 mod missions;
 mod paper;
 mod runner;

@@ -1,0 +1,89 @@
+//! A waypoint mission chooses its guidance law: in a steady cross current the lookahead
+//! LOS, which steers the course without a crab angle, settles off the path, and MSS's
+//! integral and adaptive LOS bring the vehicle back onto it.
+
+use fathom_scene::{
+    ConstantReference, ControllerSet, ControllerSpec, Given, Plane, PlantSpec, Reference, Scene,
+    SimulationSpec, VehicleKind, VehicleSpec, WaypointLaw, WaypointsReference,
+};
+
+use crate::run;
+
+/// The NPS AUV II at 15 m on a 700 m leg due north, with a 0.3 m/s current to the east,
+/// under UDE-SMC in both planes, following the leg by `law`, for 500 s.
+fn leg(law: WaypointLaw) -> Scene {
+    let mut vehicle = VehicleSpec::new(VehicleKind::NpsAuv2);
+    vehicle.initial.z = Some(15.0);
+    let mut plant = PlantSpec::nonlinear(1.2);
+    plant.model = Some(fathom_scene::LinearModelKind::Jacobian);
+    let mut sim = SimulationSpec::new(500.0);
+    sim.control_period = Some(0.05);
+    let limit = 20f64.to_radians();
+    let path = Reference::Waypoints(WaypointsReference {
+        waypoints: vec![[0.0, 0.0], [700.0, 0.0]],
+        law,
+        lookahead: Some(15.0),
+        acceptance: Some(15.0),
+        prefilter_omega: Some(0.5),
+    });
+    let depth = Reference::Constant(ConstantReference {
+        value: Given::Si(15.0),
+        prefilter_omega: None,
+    });
+    let mut scene = Scene::new("leg", vehicle, plant, sim)
+        .with_reference(Plane::Steering, path)
+        .with_reference(Plane::Diving, depth)
+        .with_set(
+            ControllerSet::new("ude-smc")
+                .with(
+                    Plane::Steering,
+                    ControllerSpec::ude_smc([0.01, 0.08, 0.05]).with_input_max(limit),
+                )
+                .with(
+                    Plane::Diving,
+                    ControllerSpec::ude_smc([10.33, 30.16, -2.19]).with_input_max(limit),
+                ),
+        );
+    scene.environment.current = Some(fathom_fixtures::current(0.3, 90.0));
+    fathom_fixtures::checked(scene)
+}
+
+/// The largest |east offset| (m) from the leg over the last 100 s.
+fn final_offset(law: WaypointLaw) -> f64 {
+    let (outcome, mem) = run(&leg(law));
+    assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
+    assert!(
+        outcome.metrics[0].cross_track.is_some(),
+        "the cross-track metrics"
+    );
+    mem.samples
+        .iter()
+        .filter_map(|(_, s)| s.vehicle.map(|v| (s.t, v.eta[1])))
+        .filter(|(t, _)| *t >= 400.0)
+        .fold(0.0, |a: f64, (_, y)| a.max(y.abs()))
+}
+
+#[test]
+fn integral_and_adaptive_los_remove_the_offset_a_cross_current_leaves() {
+    let los = final_offset(WaypointLaw::Los);
+    let ilos = final_offset(WaypointLaw::Ilos { kappa: 0.2 });
+    let alos = final_offset(WaypointLaw::Alos { gamma_h: 0.002 });
+    // LOS steers the course without a crab angle: 2.7 m off here (ILOS 6 mm, ALOS 0.4 mm).
+    assert!(los > 2.0, "LOS settles off the path: {los} m");
+    assert!(ilos < 0.5 && alos < 0.5, "ILOS {ilos} m, ALOS {alos} m");
+}
+
+#[test]
+fn a_switching_radius_beyond_the_shortest_leg_is_refused_at_its_key() {
+    let mut scene = leg(WaypointLaw::Alos { gamma_h: 0.002 });
+    if let Some(Reference::Waypoints(r)) = &mut scene.reference.steering {
+        r.waypoints = vec![[0.0, 0.0], [700.0, 0.0], [710.0, 0.0]];
+    }
+    match fathom_sim::Plan::resolve(&scene) {
+        Err(e) => {
+            assert_eq!(e.key(), Some("reference.steering.acceptance"));
+            assert!(e.what().contains("shortest segment"), "{}", e.what());
+        }
+        Ok(_) => panic!("a 10 m leg under a 15 m switching radius"),
+    }
+}
