@@ -212,15 +212,26 @@ fn trimmed<V: BuiltIn>(
 /// The operating point of `scene`: `(speed, n_trim_rpm, propeller_rpm)`. `trim_n_rpm` is the
 /// trim's propeller speed when a trim was made; without one, the initial `u` stands in for
 /// the speed and `propeller_rpm` (else the initial `n_rpm`) for the trim's propeller.
-fn operating_point(scene: &Scene, trim_n_rpm: Option<f64>) -> (f64, f64, f64) {
+/// Without a trim, `trim_user` has checked that both are given; a scene that gives neither
+/// is refused at `plant.speed` all the same.
+fn operating_point(scene: &Scene, trim_n_rpm: Option<f64>) -> Result<(f64, f64, f64), SimError> {
     let init = &scene.vehicle.initial;
+    let missing = |what: &str| {
+        scene_err(
+            "plant.speed",
+            format!("missing field `speed` (m/s, the trim speed): no trim, and no {what}"),
+        )
+    };
     let n_trim = trim_n_rpm
         .or(scene.plant.propeller_rpm)
         .or(init.n_rpm)
-        .unwrap_or(0.0);
-    // Without a speed, `trim_user` has checked that the initial `u` is given.
-    let speed = scene.plant.speed.or(init.u).unwrap_or(0.0);
-    (speed, n_trim, scene.plant.propeller_rpm.unwrap_or(n_trim))
+        .ok_or_else(|| missing("propeller speed (`propeller_rpm` or `initial.n_rpm`)"))?;
+    let speed = scene
+        .plant
+        .speed
+        .or(init.u)
+        .ok_or_else(|| missing("initial speed `u`"))?;
+    Ok((speed, n_trim, scene.plant.propeller_rpm.unwrap_or(n_trim)))
 }
 
 impl Plan {
@@ -241,7 +252,7 @@ impl Plan {
         checks::check_station(scene, &nominal)?;
         let trim = trimmed(scene, &nominal)?;
         let has_nominal = trim.is_some();
-        let (speed, n_trim_rpm, propeller_rpm) = operating_point(scene, trim.map(|t| t.0));
+        let (speed, n_trim_rpm, propeller_rpm) = operating_point(scene, trim.map(|t| t.0))?;
         let none = models::NO_MODEL;
         let planes = trim.map_or(
             PerPlane {
@@ -347,7 +358,7 @@ impl Plan {
                     format!("this plan has no trim (no `[plant] speed`): {why}"),
                 ));
             }
-            (self.speed, self.n_trim_rpm, self.propeller_rpm) = operating_point(&self.scene, None);
+            (self.speed, self.n_trim_rpm, self.propeller_rpm) = operating_point(&self.scene, None)?;
         }
         Ok(self)
     }
