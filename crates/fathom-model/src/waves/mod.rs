@@ -219,3 +219,6 @@ fn ittc(
 
 mod directional;
 pub use directional::{DirectionalSea, SeaSpectrum, directional};
+
+mod sea;
+pub use sea::Sea;

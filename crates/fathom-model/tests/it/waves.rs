@@ -140,3 +140,41 @@ fn every_directional_sea_equals_mss() {
     }
     assert_eq!(cases, 3);
 }
+
+/// A sea drawn from a JONSWAP spectrum (Hs 2 m) is that sea: the significant wave height
+/// estimated from 3 h of its elevation, 4 sigma, is within 5 % of the spectrum's.
+#[test]
+fn the_elevation_of_a_drawn_sea_has_the_spectrums_significant_height() {
+    use fathom_model::waves::{Sea, SeaSpectrum, directional};
+    // A xorshift64* stream of uniform numbers in [0, 1): any seeded source will do.
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut uniform = move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let hs = 2.0;
+    let drawn = directional(
+        SeaSpectrum::Jonswap { gamma: Some(3.3) },
+        hs,
+        0.8,
+        200,
+        3.0,
+        Some(10),
+        &mut uniform,
+    )
+    .expect("a sea");
+    let sea = Sea::new(&drawn, 0.3, &mut uniform);
+    assert_eq!(sea.len(), 2000);
+    let record: Vec<f64> = (0..21_600)
+        .map(|k| sea.elevation(10.0, -5.0, 0.5 * k as f64))
+        .collect();
+    let mean = record.iter().sum::<f64>() / record.len() as f64;
+    let var = record.iter().map(|z| (z - mean).powi(2)).sum::<f64>() / record.len() as f64;
+    let hs_est = 4.0 * var.sqrt();
+    assert!(
+        (hs_est - hs).abs() / hs < 0.05,
+        "Hs from 3 h of elevation: {hs_est} m, spectrum's {hs} m"
+    );
+}
