@@ -201,31 +201,12 @@ fn wave_spectrum(t: &Table) -> Result<Outputs, Failure> {
             .all(|&c| a[c].to_bits() == b[c].to_bits())
     }) {
         let r = &rows[0];
-        let (a, b, c) = (r[p1], r[p2], r[p3]);
-        let spectrum = match r[kind] as u8 {
-            1 => Spectrum::Bretschneider { a, b },
-            2 => Spectrum::PiersonMoskowitz { v_wind20: a },
-            3 => Spectrum::IttcT0 { hs: a, t0: b },
-            4 => Spectrum::IttcT1 { hs: a, t1: b },
-            5 => Spectrum::IttcTz { hs: a, tz: b },
-            6 => Spectrum::JonswapFetch {
-                v_wind10: a,
-                fetch: b,
-            },
-            // MSS's 0 (and, with a warning, any value outside [1, 7]) is DNV's gamma.
-            7 => Spectrum::Jonswap {
-                hs: a,
-                w0: b,
-                gamma: (1.0..=7.0).contains(&c).then_some(c),
-            },
-            8 => Spectrum::Torsethaugen { hs: a, w0: b },
-            k => {
-                return Err(bad_input(format!(
-                    "{}: spectrum type {k}: expected 1..8",
-                    t.label
-                )));
-            }
-        };
+        let spectrum = Spectrum::from_mss(r[kind], [r[p1], r[p2], r[p3]]).ok_or_else(|| {
+            bad_input(format!(
+                "{}: spectrum type {}: expected 1..8",
+                t.label, r[kind]
+            ))
+        })?;
         let ws: Vec<f64> = rows.iter().map(|r| r[w]).collect();
         s.extend(
             spectrum
@@ -258,15 +239,12 @@ fn wave_directional(t: &Table) -> Result<Outputs, Failure> {
         };
         let spread = r0[c("spreadingFlag")?] > 0.5;
         let n_mu = r0[c("numDirections")?] as usize;
+        let (u_mu, u_omega) = (c("u_mu")?, c("u_omega")?);
         let mut draws: Vec<f64> = Vec::new();
         if spread {
-            draws.extend(rows.iter().take(n_mu).map(|r| r[c("u_mu").unwrap_or(0)]));
+            draws.extend(rows.iter().take(n_mu).map(|r| r[u_mu]));
         }
-        draws.extend(
-            rows.iter()
-                .step_by(n_mu.max(1))
-                .map(|r| r[c("u_omega").unwrap_or(0)]),
-        );
+        draws.extend(rows.iter().step_by(n_mu.max(1)).map(|r| r[u_omega]));
         let mut next = draws.into_iter();
         let sea = directional(
             spectrum,

@@ -135,6 +135,32 @@ impl Spectrum {
         }
     }
 
+    /// The spectrum MSS's `waveSpectrum(kind, par, ..)` computes: `par` as MSS takes it
+    /// (`[A, B]`, `[V]`, `[Hs, T]`, `[V, fetch]`, `[Hs, w0, gamma]`, `[Hs, w0]`; the rest
+    /// unused). MSS's JONSWAP gamma 0, or one outside [1, 7] (which MSS replaces with a
+    /// warning), is DNV's. `None` for a `kind` that is not 1..8.
+    pub fn from_mss(kind: f64, par: [f64; 3]) -> Option<Self> {
+        let [a, b, c] = par;
+        Some(match kind {
+            1.0 => Spectrum::Bretschneider { a, b },
+            2.0 => Spectrum::PiersonMoskowitz { v_wind20: a },
+            3.0 => Spectrum::IttcT0 { hs: a, t0: b },
+            4.0 => Spectrum::IttcT1 { hs: a, t1: b },
+            5.0 => Spectrum::IttcTz { hs: a, tz: b },
+            6.0 => Spectrum::JonswapFetch {
+                v_wind10: a,
+                fetch: b,
+            },
+            7.0 => Spectrum::Jonswap {
+                hs: a,
+                w0: b,
+                gamma: (1.0..=7.0).contains(&c).then_some(c),
+            },
+            8.0 => Spectrum::Torsethaugen { hs: a, w0: b },
+            _ => return None,
+        })
+    }
+
     /// The spectral density `S(w)` (m^2 s) at the frequencies `w` (rad/s, ascending; a
     /// first frequency of 0 is taken as 1e-4, as MSS does). Parameters out of range are
     /// refused, never replaced: a JONSWAP gamma outside [1, 7] (MSS prints a warning and

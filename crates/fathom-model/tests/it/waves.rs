@@ -6,27 +6,6 @@ use fathom_model::waves::Spectrum;
 
 use crate::Table;
 
-fn spectrum(kind: u8, p: [f64; 3]) -> Spectrum {
-    match kind {
-        1 => Spectrum::Bretschneider { a: p[0], b: p[1] },
-        2 => Spectrum::PiersonMoskowitz { v_wind20: p[0] },
-        3 => Spectrum::IttcT0 { hs: p[0], t0: p[1] },
-        4 => Spectrum::IttcT1 { hs: p[0], t1: p[1] },
-        5 => Spectrum::IttcTz { hs: p[0], tz: p[1] },
-        6 => Spectrum::JonswapFetch {
-            v_wind10: p[0],
-            fetch: p[1],
-        },
-        // MSS: 0 asks for DNV's gamma, a value outside [1, 7] is replaced by it (warned).
-        7 => Spectrum::Jonswap {
-            hs: p[0],
-            w0: p[1],
-            gamma: (1.0..=7.0).contains(&p[2]).then_some(p[2]),
-        },
-        _ => Spectrum::Torsethaugen { hs: p[0], w0: p[1] },
-    }
-}
-
 #[test]
 fn every_spectrum_equals_mss() {
     let t = Table::read("wave_spectrum_latest.csv");
@@ -35,8 +14,8 @@ fn every_spectrum_equals_mss() {
     let mut worst: f64 = 0.0;
     for chunk in t.rows.chunk_by(|a, b| a[..4] == b[..4]) {
         let r0 = &chunk[0];
-        let kind = r0[c("type")] as u8;
-        let s = spectrum(kind, [r0[c("p1")], r0[c("p2")], r0[c("p3")]]);
+        let kind = r0[c("type")];
+        let s = Spectrum::from_mss(kind, [r0[c("p1")], r0[c("p2")], r0[c("p3")]]).expect("1..8");
         let w: Vec<f64> = chunk.iter().map(|r| r[c("w")]).collect();
         let got = s.density(&w).expect("a valid spectrum");
         for (r, g) in chunk.iter().zip(&got) {
