@@ -82,19 +82,18 @@ fn table_path(table: &DeTable<'_>, offset: usize, path: &mut Vec<String>) -> boo
 fn value_path(value: &toml::Spanned<DeValue<'_>>, offset: usize, path: &mut Vec<String>) -> bool {
     match value.get_ref() {
         DeValue::Table(t) => table_path(t, offset, path) || value.span().contains(&offset),
+        // An element's index goes on its key's segment (`obstacle[1]`), and comes off again
+        // when the offset is not in that element.
         DeValue::Array(items) => items.iter().enumerate().any(|(i, item)| {
-            let before = path.len();
+            let Some(base) = path.last().map(String::len) else {
+                return false;
+            };
             if let Some(last) = path.last_mut() {
                 last.push_str(&format!("[{i}]"));
             }
-            let found = value_path(item, offset, path)
-                || (!matches!(item.get_ref(), DeValue::Table(_)) && item.span().contains(&offset));
-            if !found {
-                path.truncate(before);
-                if let Some(last) = path.last_mut() {
-                    let cut = last.rfind('[').unwrap_or(last.len());
-                    last.truncate(cut);
-                }
+            let found = value_path(item, offset, path);
+            if !found && let Some(last) = path.last_mut() {
+                last.truncate(base);
             }
             found
         }),

@@ -37,7 +37,11 @@ impl Parts {
     }
 
     /// Take out a quantity given in SI units as `si` or in degrees as `deg` (at most one).
-    pub fn given<E: Error>(&mut self, si: &str, deg: &str) -> Result<Option<Given<f64>>, E> {
+    pub fn given<T: DeserializeOwned, E: Error>(
+        &mut self,
+        si: &str,
+        deg: &str,
+    ) -> Result<Option<Given<T>>, E> {
         match (self.opt(si)?, self.opt(deg)?) {
             (Some(_), Some(_)) => Err(E::custom(format!(
                 "`{deg}`: give `{si}` or `{deg}`, not both"
@@ -46,6 +50,19 @@ impl Parts {
             (None, Some(v)) => Ok(Some(Given::Deg(v))),
             (None, None) => Ok(None),
         }
+    }
+
+    /// Read the key `old` (an older name) as `new`; both given is an error at `old`.
+    pub fn alias<E: Error>(&mut self, old: &str, new: &str) -> Result<(), E> {
+        if let Some(v) = self.0.remove(old) {
+            if self.0.contains_key(new) {
+                return Err(E::custom(format!(
+                    "`{old}`: {old} is the older name of {new}; give one"
+                )));
+            }
+            self.0.insert(new.to_owned(), v);
+        }
+        Ok(())
     }
 
     /// The end of a table read key by key: a key left over is unknown, and the error lists

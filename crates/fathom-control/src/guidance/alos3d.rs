@@ -111,7 +111,7 @@ impl Alos3d {
         let row = |i: usize| m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2];
         let (y_e, z_e) = (row(1), row(2));
         let d = ((xn - x).powi(2) + (yn - y).powi(2) + (zn - z).powi(2)).sqrt();
-        if d < self.r_switch && self.path.has_next() {
+        if d < self.r_switch {
             self.path.switch(next);
         }
         let g = self.gains;

@@ -4,7 +4,7 @@
 //! along-track distance left is below `R_switch` (the call's outputs still use the old
 //! segment), then applies its law.
 
-use super::{GuidanceError, Path, parameter, segment};
+use super::{GuidanceError, Path, parameter};
 
 /// What a 2-D law gives for one position.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,11 +54,7 @@ impl LosChi {
 
     /// The command at the position `(x, y)` (m, NED).
     pub fn step(&mut self, x: f64, y: f64) -> LosOutput {
-        let next = self.path.next();
-        let s = segment(&self.path, next, x, y);
-        if s.d - s.x_e < self.r_switch && self.path.has_next() {
-            self.path.switch(next);
-        }
+        let s = self.path.advance(x, y, self.r_switch);
         LosOutput {
             angle: s.pi_h - (s.y_e / self.delta_h).atan(),
             y_e: s.y_e,
@@ -107,11 +103,7 @@ impl IlosPsi {
 
     /// The command at `(x, y)`, then the integral's update.
     pub fn step(&mut self, x: f64, y: f64) -> LosOutput {
-        let next = self.path.next();
-        let s = segment(&self.path, next, x, y);
-        if s.d - s.x_e < self.r_switch && self.path.has_next() {
-            self.path.switch(next);
-        }
+        let s = self.path.advance(x, y, self.r_switch);
         let (dh, kappa) = (self.delta_h, self.kappa);
         let kp = 1.0 / dh;
         let angle = s.pi_h - (kp * (s.y_e + kappa * self.y_int)).atan();
@@ -167,11 +159,7 @@ impl AlosPsi {
 
     /// The command at `(x, y)`, then the estimate's update.
     pub fn step(&mut self, x: f64, y: f64) -> AlosOutput {
-        let next = self.path.next();
-        let s = segment(&self.path, next, x, y);
-        if s.d - s.x_e < self.r_switch && self.path.has_next() {
-            self.path.switch(next);
-        }
+        let s = self.path.advance(x, y, self.r_switch);
         let dh = self.delta_h;
         let out = AlosOutput {
             psi_ref: s.pi_h - self.beta_hat - (s.y_e / dh).atan(),

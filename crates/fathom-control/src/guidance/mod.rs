@@ -153,17 +153,12 @@ impl<const D: usize> Path<D> {
         p
     }
 
-    /// Make `next` the active waypoint when there is one more.
+    /// Make `next` the active waypoint when there is one more (MSS: `k < n`).
     fn switch(&mut self, next: [f64; D]) {
         if self.k + 1 < self.points.len() {
             self.k += 1;
             self.active = next;
         }
-    }
-
-    /// `true` when the active waypoint is not the last.
-    fn has_next(&self) -> bool {
-        self.k + 1 < self.points.len()
     }
 }
 
@@ -174,6 +169,20 @@ struct Segment {
     x_e: f64,
     y_e: f64,
     d: f64,
+}
+
+impl Path<2> {
+    /// The active segment's errors at `(x, y)`, then the switch to the next waypoint when
+    /// the along-track distance left is below `r_switch`: the errors are the old segment's,
+    /// as MSS answers a call that switches.
+    fn advance(&mut self, x: f64, y: f64, r_switch: f64) -> Segment {
+        let next = self.next();
+        let s = segment(self, next, x, y);
+        if s.d - s.x_e < r_switch {
+            self.switch(next);
+        }
+        s
+    }
 }
 
 fn segment(path: &Path<2>, next: [f64; 2], x: f64, y: f64) -> Segment {

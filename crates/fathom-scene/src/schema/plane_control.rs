@@ -95,24 +95,8 @@ impl InputLimits {
     const KEYS: [&str; 3] = ["input_max", "fin_max_deg", "fin_rate_deg"];
 
     fn take<E: Error>(t: &mut Parts) -> Result<Self, E> {
-        let input_max = match (t.opt("input_max")?, t.opt("fin_max")?) {
-            (Some(_), Some(_)) => {
-                return Err(E::custom(
-                    "`fin_max`: fin_max is the older name of input_max; give one",
-                ));
-            }
-            (a, b) => a.or(b),
-        };
-        let max = match (input_max, t.opt("fin_max_deg")?) {
-            (Some(_), Some(_)) => {
-                return Err(E::custom(
-                    "`fin_max_deg`: give input_max or fin_max_deg, not both",
-                ));
-            }
-            (Some(v), None) => Some(Given::Si(v)),
-            (None, Some(d)) => Some(Given::Deg(d)),
-            (None, None) => None,
-        };
+        t.alias("fin_max", "input_max")?;
+        let max = t.given("input_max", "fin_max_deg")?;
         Ok(Self {
             max,
             rate_deg: t.opt("fin_rate_deg")?,
@@ -381,16 +365,8 @@ impl<'de> Deserialize<'de> for OpenLoopSpec {
 
 /// `values` or `values_deg`, exactly one (`what` starts the message when neither is given).
 pub(crate) fn take_values<E: Error>(t: &mut Parts, what: &str) -> Result<Given<Vec<f64>>, E> {
-    match (t.opt("values")?, t.opt("values_deg")?) {
-        (Some(v), None) => Ok(Given::Si(v)),
-        (None, Some(v)) => Ok(Given::Deg(v)),
-        (Some(_), Some(_)) => Err(E::custom(
-            "`values_deg`: give `values` or `values_deg`, not both",
-        )),
-        (None, None) => Err(E::custom(format!(
-            "`times`: {what} `values` or `values_deg`"
-        ))),
-    }
+    t.given("values", "values_deg")?
+        .ok_or_else(|| E::custom(format!("`times`: {what} `values` or `values_deg`")))
 }
 
 impl OpenLoopSpec {

@@ -26,7 +26,7 @@ use fathom_scene::{CurrentSpec, InitialState, Plane, Scene, SimulationSpec};
 pub use controllers::PlaneDesign;
 pub use models::plant_of;
 pub use parts::{
-    Initial, PathLaw, PlanePlan, ReferenceSource, Schedule, SetPlan, Station, Stepper,
+    Initial, MssLaw, PathLaw, PlanePlan, ReferenceSource, Schedule, SetPlan, Station, Stepper,
     TimeReference, WorldPlan,
 };
 pub use perturb::perturb_plant;

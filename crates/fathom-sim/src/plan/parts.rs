@@ -154,10 +154,33 @@ impl TimeReference {
 pub enum PathLaw {
     /// Lookahead LOS with a radius of acceptance (`crate::guidance::Los`).
     Los,
-    /// MSS's integral LOS.
+    /// One of MSS's heading laws.
+    Mss(MssLaw),
+}
+
+/// MSS's heading laws a mission may follow.
+#[derive(Debug, Clone)]
+pub enum MssLaw {
+    /// Integral LOS (`ILOSpsi.m`).
     Ilos(fathom_control::guidance::IlosPsi),
-    /// MSS's adaptive LOS.
+    /// Adaptive LOS (`ALOSpsi.m`).
     Alos(fathom_control::guidance::AlosPsi),
+}
+
+impl MssLaw {
+    /// The heading command (rad, not wrapped) and the cross-track error (m) at `(x, y)`.
+    pub fn step(&mut self, x: f64, y: f64) -> (f64, f64) {
+        match self {
+            MssLaw::Ilos(l) => {
+                let o = l.step(x, y);
+                (o.angle, o.y_e)
+            }
+            MssLaw::Alos(l) => {
+                let o = l.step(x, y);
+                (o.psi_ref, o.y_e)
+            }
+        }
+    }
 }
 
 /// Where a plane's raw reference comes from.
@@ -260,12 +283,12 @@ fn reference_source(
             let err = |e: fathom_control::guidance::GuidanceError| scene_err(key, e.to_string());
             let law = match r.law {
                 WaypointLaw::Los => PathLaw::Los,
-                WaypointLaw::Ilos { kappa } => PathLaw::Ilos(
+                WaypointLaw::Ilos { kappa } => PathLaw::Mss(MssLaw::Ilos(
                     IlosPsi::new(path, lookahead, kappa, period, acceptance).map_err(err)?,
-                ),
-                WaypointLaw::Alos { gamma_h } => PathLaw::Alos(
+                )),
+                WaypointLaw::Alos { gamma_h } => PathLaw::Mss(MssLaw::Alos(
                     AlosPsi::new(path, lookahead, gamma_h, period, acceptance).map_err(err)?,
-                ),
+                )),
             };
             ReferenceSource::Waypoints {
                 waypoints: r.waypoints.clone(),

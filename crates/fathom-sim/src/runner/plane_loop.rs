@@ -11,10 +11,9 @@ use nalgebra::{RowVector3, Vector3};
 use crate::SimError;
 use crate::guidance::{Los, altitude_depth, wrap};
 use crate::metrics::{CrossTrackAccumulator, PlaneAccumulator};
-use crate::plan::{PathLaw, Plan, PlanePlan, ReferenceSource, TimeReference};
+use crate::plan::{MssLaw, PathLaw, Plan, PlanePlan, ReferenceSource, TimeReference};
 use crate::recorder::{PlaneSample, VehicleSample};
 use crate::world::World;
-use fathom_control::guidance::{AlosPsi, IlosPsi};
 
 /// Where a plane's raw reference comes from, at run time.
 enum Guidance {
@@ -22,10 +21,8 @@ enum Guidance {
     Time(Option<TimeReference>),
     /// Line-of-sight steering along waypoints.
     Los(Los),
-    /// MSS's integral LOS along waypoints.
-    Ilos(IlosPsi),
-    /// MSS's adaptive LOS along waypoints.
-    Alos(AlosPsi),
+    /// One of MSS's heading laws along waypoints.
+    Mss(MssLaw),
     /// Terrain following: altitude (m) on the ray `ray` of the world's ranges.
     Altitude { altitude: f64, ray: usize },
 }
@@ -42,8 +39,7 @@ impl Guidance {
                 law,
             } => match law {
                 PathLaw::Los => Guidance::Los(Los::new(waypoints.clone(), *lookahead, *acceptance)),
-                PathLaw::Ilos(l) => Guidance::Ilos(l.clone()),
-                PathLaw::Alos(l) => Guidance::Alos(l.clone()),
+                PathLaw::Mss(l) => Guidance::Mss(l.clone()),
             },
             ReferenceSource::Altitude { altitude, sensor } => Guidance::Altitude {
                 altitude: *altitude,
@@ -228,19 +224,11 @@ impl PlaneLoop {
                 None => self.y_ref,
             },
             // MSS's laws give an unwrapped heading; it is taken within pi of the vehicle's.
-            Guidance::Ilos(law) => match around.vehicle {
+            Guidance::Mss(law) => match around.vehicle {
                 Some(v) => {
-                    let o = law.step(v.eta[0], v.eta[1]);
-                    around.cross_track.add(o.y_e);
-                    v.eta[5] + wrap(o.angle - v.eta[5])
-                }
-                None => self.y_ref,
-            },
-            Guidance::Alos(law) => match around.vehicle {
-                Some(v) => {
-                    let o = law.step(v.eta[0], v.eta[1]);
-                    around.cross_track.add(o.y_e);
-                    v.eta[5] + wrap(o.psi_ref - v.eta[5])
+                    let (psi_d, y_e) = law.step(v.eta[0], v.eta[1]);
+                    around.cross_track.add(y_e);
+                    v.eta[5] + wrap(psi_d - v.eta[5])
                 }
                 None => self.y_ref,
             },
