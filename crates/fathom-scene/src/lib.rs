@@ -467,3 +467,20 @@ mod aliases {
         }
     }
 }
+
+#[cfg(test)]
+mod error_order {
+    //! Of several faults, the one first in the file is reported first: tables are read in
+    //! the file's order, not their names' (toml's `preserve_order`).
+
+    use super::*;
+
+    #[test]
+    fn the_first_fault_in_the_file_is_the_one_reported() {
+        let text = "name = \"two\"\n[vehicle]\nmodel = \"remus100\"\n[plant]\nkind = \"nonlinear\"\nspeed = 1.5\n[simulation]\nduraton = 10.0\n[reference.steering]\nkind = \"waypoints\"\nwaypoints = [[0.0, 0.0], [100.0, 0.0]]\nlaw = \"alos3\"\n[[controller]]\nname = \"a\"\n";
+        let err = SceneSource::new("two.toml", text)
+            .parse()
+            .expect_err("two faults");
+        assert_eq!(err.location.as_ref().map(|l| l.line), Some(8), "{err}");
+    }
+}
