@@ -11,7 +11,7 @@ use clap::{Args, ValueEnum};
 use fathom_control::guidance::{
     Alos3d, Alos3dGains, AlosPsi, IlosPsi, LosChi, LosObserver, RefModel,
 };
-use fathom_model::waves::{SeaSpectrum, Spectrum, directional};
+use fathom_model::waves::{RaoLoads, SeaSpectrum, Spectrum, Spheroid, directional};
 use nalgebra::{DMatrix, DVector};
 
 use crate::failure::{Failure, bad_input, out};
@@ -23,7 +23,9 @@ use crate::failure::{Failure, bad_input, out};
     (tests/reference/README.md describes each): wave-spectrum (wave_spectrum*.csv), \
     wave-directional (wave_directional*.csv), loschi, ilospsi, alospsi, alos3d \
     (guidance_*.csv, with --params guidance_params*.csv), los-observer (los_observer*.csv), \
-    ref-model (ref_model*.csv), alloc-pseudoinverse (alloc_pseudoinverse*.csv). The output \
+    ref-model (ref_model*.csv), alloc-pseudoinverse (alloc_pseudoinverse*.csv), \
+    spheroid-rao (spheroid_rao.csv), wave-force-rao (wave_force_rao.csv, with --params \
+    wave_force_rao_params.csv). The output \
     is the input with fathom's values in the function's output columns; standard error \
     gives each output column's largest difference from the input's values.\n\n\
     Example:\n  fathom gnc loschi --input tests/reference/guidance_loschi_latest.csv \
@@ -36,7 +38,8 @@ pub struct GncArgs {
     /// Input CSV (a header row of column names, then numbers).
     #[arg(long)]
     input: PathBuf,
-    /// The guidance laws' parameters (guidance_params*.csv): one row per law.
+    /// The guidance laws' parameters (guidance_params*.csv, one row per law), or the wave
+    /// loads' spheroids and sea components (wave_force_rao_params.csv).
     #[arg(long)]
     params: Option<PathBuf>,
 }
@@ -53,6 +56,8 @@ enum Function {
     LosObserver,
     RefModel,
     AllocPseudoinverse,
+    SpheroidRao,
+    WaveForceRao,
 }
 
 /// A numeric CSV: its header and rows.
@@ -134,10 +139,12 @@ type Outputs = BTreeMap<String, Vec<f64>>;
 pub fn run(args: &GncArgs) -> Result<(), Failure> {
     let t = Table::read(&args.input)?;
     let params = || -> Result<Table, Failure> {
-        let p = args
-            .params
-            .as_ref()
-            .ok_or_else(|| bad_input("the guidance laws need --params (guidance_params*.csv)"))?;
+        let p = args.params.as_ref().ok_or_else(|| {
+            bad_input(
+                "this function needs --params (guidance_params*.csv for the guidance \
+                     laws, wave_force_rao_params.csv for wave-force-rao)",
+            )
+        })?;
         Table::read(p)
     };
     let outputs = match args.function {
@@ -146,6 +153,8 @@ pub fn run(args: &GncArgs) -> Result<(), Failure> {
         Function::LosObserver => los_observer(&t)?,
         Function::RefModel => ref_model(&t)?,
         Function::AllocPseudoinverse => alloc(&t)?,
+        Function::SpheroidRao => spheroid_rao(&t)?,
+        Function::WaveForceRao => wave_force_rao(&t, &params()?)?,
         law => guidance(&t, &params()?, law)?,
     };
     write(&t, &outputs)
@@ -509,6 +518,104 @@ fn alloc(t: &Table) -> Result<Outputs, Failure> {
             outs.get_mut(&format!("u_{}", j + 1))
                 .expect("a column")
                 .push(u.get(j).copied().unwrap_or(0.0));
+        }
+    }
+    Ok(outs)
+}
+
+/// Rows with the same value in column `c`, in file order.
+fn cases(rows: &[Vec<f64>], c: usize) -> impl Iterator<Item = &[Vec<f64>]> {
+    rows.chunk_by(move |a, b| a[c].to_bits() == b[c].to_bits())
+}
+
+/// A 1-based index column's value as a 0-based index below `n`.
+fn index(t: &Table, row: &[f64], c: usize, n: usize) -> Result<usize, Failure> {
+    let v = row[c];
+    if v >= 1.0 && v <= n as f64 && v.fract() == 0.0 {
+        Ok(v as usize - 1)
+    } else {
+        Err(bad_input(format!(
+            "{}: column `{}`: expected an index 1..{n}, got {v}",
+            t.label, t.header[c]
+        )))
+    }
+}
+
+fn spheroid_rao(t: &Table) -> Result<Outputs, Failure> {
+    let c = |n: &str| t.col(n);
+    let (a, b, zn, i_col, j_col) = (c("a")?, c("b")?, c("zn")?, c("i")?, c("j")?);
+    let mut outs = Outputs::new();
+    for rows in cases(&t.rows, c("case")?) {
+        let table = Spheroid::new(rows[0][a], rows[0][b])
+            .and_then(|s| s.rao_table(rows[0][zn]))
+            .map_err(|e| bad_input(format!("{}: {e}", t.label)))?;
+        for r in rows {
+            let i = index(t, r, i_col, table.omega.len())?;
+            let j = index(t, r, j_col, table.headings.len())?;
+            let mut push = |name: String, v: f64| outs.entry(name).or_default().push(v);
+            push("w".into(), table.omega[i]);
+            push("heading".into(), table.headings[j]);
+            for dof in 0..6 {
+                push(format!("Re_{}", dof + 1), table.re[dof][i][j]);
+            }
+        }
+    }
+    Ok(outs)
+}
+
+/// One case's sea components through its spheroid's RAO table.
+fn rao_loads(p: &Table, comps: &[Vec<f64>]) -> Result<RaoLoads, Failure> {
+    let c = |n: &str| p.col(n);
+    let r0 = &comps[0];
+    let err = |e: fathom_model::waves::SpectrumError| bad_input(format!("{}: {e}", p.label));
+    let (a, b, zn) = (r0[c("a")?], r0[c("b")?], r0[c("zn")?]);
+    let table = Spheroid::new(a, b)
+        .and_then(|s| s.rao_table(zn))
+        .map_err(err)?;
+    let cut = r0[c("maxFreq")?];
+    let table = if cut > 0.0 { table.cut(cut) } else { table };
+    let (i_col, j_col) = (c("i")?, c("j")?);
+    let n_mu = comps.iter().map(|r| r[j_col] as usize).max().unwrap_or(1);
+    let (mut omega, mut mu) = (Vec::new(), Vec::new());
+    let (mut amp, mut phase) = (Vec::<Vec<f64>>::new(), Vec::<Vec<f64>>::new());
+    for (n, r) in comps.iter().enumerate() {
+        let (i, j) = (index(p, r, i_col, usize::MAX)?, index(p, r, j_col, n_mu)?);
+        if (i, j) != (n / n_mu, n % n_mu) {
+            return Err(bad_input(format!(
+                "{}: case {}: expected the components by frequency then direction",
+                p.label, r0[0]
+            )));
+        }
+        if j == 0 {
+            omega.push(r[c("Omega")?]);
+            amp.push(Vec::new());
+            phase.push(Vec::new());
+        }
+        if i == 0 {
+            mu.push(r[c("mu")?]);
+        }
+        amp[i].push(r[c("Amp")?]);
+        phase[i].push(r[c("phase")?]);
+    }
+    Ok(RaoLoads::new(&table, omega, mu, amp, phase, r0[c("g")?]))
+}
+
+fn wave_force_rao(t: &Table, p: &Table) -> Result<Outputs, Failure> {
+    let c = |n: &str| t.col(n);
+    let (tc, uc, psic, bc) = (c("t")?, c("U")?, c("psi")?, c("beta_wave")?);
+    let case = p.col("case")?;
+    let mut outs = Outputs::new();
+    for rows in cases(&t.rows, c("case")?) {
+        let comps = cases(&p.rows, case)
+            .find(|r| r[0][case].to_bits() == rows[0][0].to_bits())
+            .ok_or_else(|| bad_input(format!("{}: no case {}", p.label, rows[0][0])))?;
+        let loads = rao_loads(p, comps)?;
+        for r in rows {
+            let (tau, eta) = loads.at(r[tc], r[uc], r[psic], r[bc]);
+            for (dof, v) in tau.iter().enumerate() {
+                outs.entry(format!("tau_{}", dof + 1)).or_default().push(*v);
+            }
+            outs.entry("waveElevation".into()).or_default().push(eta);
         }
     }
     Ok(outs)

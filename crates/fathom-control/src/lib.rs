@@ -26,7 +26,8 @@
 //! # Ok::<(), fathom_control::ControlError>(())
 //! ```
 
-pub mod angle;
+/// Angles as MSS computes them (`ssa` on Octave's `mod`), kept beside the kinematics.
+pub use fathom_model::angle;
 mod error;
 pub mod guidance;
 pub mod pid;

@@ -32,6 +32,7 @@ pub mod actuated;
 pub mod actuator;
 pub mod added_mass;
 pub mod allocation;
+pub mod angle;
 pub mod coriolis;
 pub mod crossflow;
 pub mod current;

@@ -6,13 +6,13 @@
 use crate::{fathom, repo, run, stderr, stdout};
 
 /// The largest relative difference `fathom gnc` reports for each output column.
-fn replay(function: &str, file: &str) -> Vec<(String, f64)> {
+fn replay(function: &str, file: &str, params: &str) -> Vec<(String, f64)> {
     let dir = repo().join("tests/reference");
     let out = run(fathom()
         .args(["gnc", function, "--input"])
         .arg(dir.join(file))
         .arg("--params")
-        .arg(dir.join("guidance_params_latest.csv")));
+        .arg(dir.join(params)));
     assert!(out.status.success(), "{function}: {}", stderr(&out));
     let input = std::fs::read_to_string(dir.join(file)).expect("input");
     let text = stdout(&out);
@@ -53,8 +53,14 @@ fn every_port_replays_its_mss_reference_within_tolerance() {
             8,
             1e-10,
         ),
+        ("spheroid-rao", "spheroid_rao.csv", 8, 1e-12),
+        ("wave-force-rao", "wave_force_rao.csv", 7, 1e-9),
     ] {
-        let diffs = replay(function, file);
+        let params = match function {
+            "wave-force-rao" => "wave_force_rao_params.csv",
+            _ => "guidance_params_latest.csv",
+        };
+        let diffs = replay(function, file, params);
         assert_eq!(diffs.len(), columns, "{function}: {diffs:?}");
         for (name, rel) in diffs {
             assert!(

@@ -248,3 +248,6 @@ pub use directional::{DirectionalSea, SeaSpectrum, directional};
 
 mod sea;
 pub use sea::Sea;
+
+mod spheroid;
+pub use spheroid::{RaoLoads, RaoTable, Spheroid, interp1};

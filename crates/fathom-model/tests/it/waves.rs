@@ -157,3 +157,109 @@ fn the_elevation_of_a_drawn_sea_has_the_spectrums_significant_height() {
         "Hs from 3 h of elevation: {hs_est} m, spectrum's {hs} m"
     );
 }
+
+/// MSS's spheroid RAO tables (`tests/reference/spheroid_rao.csv`, fathom's own driver
+/// `gen/gen_wave_force_rao.m`: three spheroids, every 9th frequency, all 36 headings):
+/// frequencies and headings bit for bit, each load within 1e-12 of its table's largest.
+#[test]
+fn every_spheroid_rao_equals_mss() {
+    use fathom_model::waves::Spheroid;
+    let t = Table::read("spheroid_rao.csv");
+    let c = |n: &str| t.col(n);
+    let mut cases = 0;
+    for rows in t.rows.chunk_by(|a, b| a[0].to_bits() == b[0].to_bits()) {
+        let r0 = &rows[0];
+        let s = Spheroid::new(r0[c("a")], r0[c("b")]).expect("a spheroid");
+        let table = s.rao_table(r0[c("zn")]).expect("submerged");
+        for r in rows {
+            let (i, j) = (r[c("i")] as usize - 1, r[c("j")] as usize - 1);
+            assert_eq!(table.omega[i].to_bits(), r[c("w")].to_bits(), "w[{i}]");
+            assert_eq!(table.headings[j].to_bits(), r[c("heading")].to_bits());
+            for dof in 0..6 {
+                let want = r[c(&format!("Re_{}", dof + 1))];
+                let scale = table.re[2][0][0];
+                let got = table.re[dof][i][j];
+                assert!(
+                    (got - want).abs() <= 1e-12 * scale,
+                    "case {cases}, dof {dof}, i {i}, j {j}: {got:e} vs MSS {want:e}"
+                );
+            }
+        }
+        cases += 1;
+    }
+    assert_eq!(cases, 3);
+    let s = Spheroid::new(1.0, 0.1).expect("a spheroid");
+    assert!(
+        s.rao_table(0.0).is_err(),
+        "a spheroid at the surface is refused"
+    );
+    assert!(
+        Spheroid::new(-1.0, 0.1).is_err(),
+        "a negative half-length is refused"
+    );
+}
+
+/// MSS's wave loads through those tables (`tests/reference/wave_force_rao.csv` with
+/// `wave_force_rao_params.csv`: JONSWAP on a REMUS 100 spheroid without spreading,
+/// Modified PM over 12 directions on the NPS AUV II's with the table cut at 3 rad/s, and
+/// Torsethaugen over 8 on MSS's example spheroid at rest; 201 steps each, the heading
+/// turning so that the relative direction sweeps the table and its extrapolated end):
+/// each load and elevation within 1e-9 of its column's largest.
+#[test]
+fn every_wave_force_rao_equals_mss() {
+    use fathom_model::waves::{RaoLoads, Spheroid};
+    let p = Table::read("wave_force_rao_params.csv");
+    let t = Table::read("wave_force_rao.csv");
+    let (pc, tc) = (|n: &str| p.col(n), |n: &str| t.col(n));
+    let cols: Vec<usize> = (1..=6)
+        .map(|d| tc(&format!("tau_{d}")))
+        .chain([tc("waveElevation")])
+        .collect();
+    let scale: Vec<f64> = cols
+        .iter()
+        .map(|&k| t.rows.iter().fold(1e-300f64, |a, r| a.max(r[k].abs())))
+        .collect();
+    let mut cases = 0;
+    for comps in p.rows.chunk_by(|a, b| a[0].to_bits() == b[0].to_bits()) {
+        let r0 = &comps[0];
+        let table = Spheroid::new(r0[pc("a")], r0[pc("b")])
+            .and_then(|s| s.rao_table(r0[pc("zn")]))
+            .expect("a submerged spheroid");
+        let table = match r0[pc("maxFreq")] {
+            0.0 => table,
+            cut => table.cut(cut),
+        };
+        let n_mu = comps
+            .iter()
+            .map(|r| r[pc("j")] as usize)
+            .max()
+            .expect("components");
+        let by_i: Vec<&[Vec<f64>]> = comps.chunks(n_mu).collect();
+        let omega = by_i.iter().map(|c| c[0][pc("Omega")]).collect();
+        let mu = comps[..n_mu].iter().map(|r| r[pc("mu")]).collect();
+        let amp = by_i
+            .iter()
+            .map(|c| c.iter().map(|r| r[pc("Amp")]).collect())
+            .collect();
+        let phase = by_i
+            .iter()
+            .map(|c| c.iter().map(|r| r[pc("phase")]).collect())
+            .collect();
+        let loads = RaoLoads::new(&table, omega, mu, amp, phase, r0[pc("g")]);
+        let steps = t.rows.iter().filter(|r| r[0].to_bits() == r0[0].to_bits());
+        for r in steps {
+            let (tau, eta) = loads.at(r[tc("t")], r[tc("U")], r[tc("psi")], r[tc("beta_wave")]);
+            for (k, got) in tau.iter().chain([&eta]).enumerate() {
+                let want = r[cols[k]];
+                assert!(
+                    (got - want).abs() <= 1e-9 * scale[k],
+                    "case {}, t = {}, column {k}: {got:e} vs MSS {want:e}",
+                    r0[0],
+                    r[tc("t")]
+                );
+            }
+        }
+        cases += 1;
+    }
+    assert_eq!(cases, 3);
+}
