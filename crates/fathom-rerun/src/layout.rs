@@ -90,6 +90,27 @@ pub(crate) fn log_statics(rec: &RecordingStream, info: &RunInfo) -> Result<(), R
             plane_styles(rec, info, plane, i)?;
         }
         sensor_styles(rec, info, i)?;
+        wave_styles(rec, info, i)?;
+    }
+    Ok(())
+}
+
+/// The names and colours of run `i`'s wave series, with their units.
+fn wave_styles(rec: &RecordingStream, info: &RunInfo, i: usize) -> Result<(), RecordError> {
+    if info.sea.is_none() {
+        return Ok(());
+    }
+    let run = &info.runs[i];
+    let [r, g, b] = colour(i);
+    let units = ["m", "N", "N", "N m"];
+    for ((q, _), unit) in crate::sea::QUANTITIES.iter().zip(units) {
+        rec.log_static(
+            format!("plots/waves/{q}/{run}"),
+            &rerun::SeriesLines::new()
+                .with_names([format!("{q} ({unit}) {run}")])
+                .with_colors([rerun::Color::from_rgb(r, g, b)]),
+        )
+        .map_err(backend)?;
     }
     Ok(())
 }
@@ -244,6 +265,17 @@ fn blueprint(rec: &RecordingStream, info: &RunInfo) -> Result<(), RecordError> {
             })
             .collect();
         tabs.push(Grid::new(views).with_name("sensors").into());
+    }
+    if info.sea.is_some() {
+        let views: Vec<ContainerLike> = crate::sea::QUANTITIES
+            .iter()
+            .map(|(q, _)| {
+                TimeSeriesView::new(format!("wave {q}"))
+                    .with_origin(format!("plots/waves/{q}"))
+                    .into()
+            })
+            .collect();
+        tabs.push(Grid::new(views).with_name("waves").into());
     }
     let plots: ContainerLike = Tabs::new(tabs).into();
     let root: ContainerLike = if info.linear {

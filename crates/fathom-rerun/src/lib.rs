@@ -16,6 +16,9 @@
 //!   uncertainty and its estimate; e_hat NaN for controllers without one). Each quantity
 //!   is one view in the default blueprint, comparing the controllers. Angles in rad, depth
 //!   in m.
+//! - with waves: `world/sea`, the surface around the first run's vehicle (a mesh, every
+//!   simulated second), and `plots/waves/<elevation|surge|heave|pitch>/<controller>`, the
+//!   elevation above the vehicle (m) and the wave loads X, Z (N) and M (N m)
 //! - `events/<controller>`: text log of events (a run that stopped early and why).
 //!
 //! This is the only library crate that names rerun; f64 becomes f32 here.
@@ -42,6 +45,7 @@
 
 mod decimate;
 mod layout;
+mod sea;
 mod worker;
 
 use std::path::Path;
@@ -76,6 +80,8 @@ struct RunRows {
     planes: [Option<Rows>; 2],
     pose: Option<Rows>,
     ranges: Option<Rows>,
+    /// The sea at the vehicle, with waves.
+    waves: Option<Rows>,
     /// The previous sample had contact forces drawn (so the next without clears them).
     touching: bool,
 }
@@ -275,6 +281,7 @@ impl RerunRecorder {
             planes: [None, None],
             pose: None,
             ranges: None,
+            waves: None,
             touching: false,
         };
         for (slot, plane) in rows.planes.iter_mut().zip(Plane::ALL) {
@@ -291,6 +298,10 @@ impl RerunRecorder {
         if let Some(w) = info.world.as_ref().filter(|w| !w.sensors.is_empty()) {
             let stream = RangeStream::new(run.clone(), w.sensors.clone());
             rows.ranges = Some(worker.declare(Box::new(stream))?);
+        }
+        if let Some(sea) = &info.sea {
+            let stream = sea::WaveStream::new(run, (i == 0).then(|| sea.clone()));
+            rows.waves = Some(worker.declare(Box::new(stream))?);
         }
         Ok(rows)
     }
@@ -330,6 +341,12 @@ impl Recorder for RerunRecorder {
         }
         if let Some(buffer) = rows.ranges.as_mut().filter(|b| b.width() == s.ranges.len()) {
             buffer.push(worker, s.t, &s.ranges)?;
+        }
+        if let (Some(buffer), Some(v), Some(w)) = (&mut rows.waves, &s.vehicle, &s.waves) {
+            let [x, y] = [v.eta[0], v.eta[1]];
+            let row = [x, y, w.elevation];
+            let row: Vec<f64> = row.into_iter().chain(w.wrench).collect();
+            buffer.push(worker, s.t, &row)?;
         }
         if let Some(c) = &s.contact {
             self.contact_arrows(i, s.t, c)?;

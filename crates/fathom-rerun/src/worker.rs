@@ -255,7 +255,7 @@ impl Series {
     /// Send the rows kept once there are [`BATCH`] of them: each chunk has a fixed cost in
     /// Rerun's file writer (sending every series each 4096 rows offered doubled the
     /// writer's share of a recorded run's profile), so fewer and fuller is cheaper.
-    fn send_full(&mut self, rec: &RecordingStream) -> Result<(), RecordError> {
+    pub(crate) fn send_full(&mut self, rec: &RecordingStream) -> Result<(), RecordError> {
         if self.t.len() >= BATCH {
             self.send(rec)?;
         }
@@ -277,7 +277,7 @@ impl Series {
     }
 
     /// Keep the held row and send what is buffered.
-    fn finish(&mut self, rec: &RecordingStream) -> Result<(), RecordError> {
+    pub(crate) fn finish(&mut self, rec: &RecordingStream) -> Result<(), RecordError> {
         self.release();
         self.send(rec)
     }

@@ -39,6 +39,15 @@ pub struct VehicleSample {
     pub current: [f64; 3],
 }
 
+/// The sea at the vehicle: what the scene's waves do over the step from a sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveSample {
+    /// The elevation above the vehicle's centre (m, up positive).
+    pub elevation: f64,
+    /// The first-order wave loads `[X Y Z K M N]` (N, N m; body axes).
+    pub wrench: [f64; 6],
+}
+
 /// Everything logged at one instant of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sample {
@@ -56,6 +65,8 @@ pub struct Sample {
     pub ranges: Vec<f64>,
     /// The contact wrench and its points, when contacts push back (`respond`).
     pub contact: Option<crate::contact::ContactSample>,
+    /// The sea at the vehicle, when the scene has waves.
+    pub waves: Option<WaveSample>,
 }
 
 impl Sample {
@@ -109,6 +120,9 @@ pub struct RunInfo {
     pub contact: bool,
     /// The length to draw a contact force at (m per N): the vehicle's weight is 1 m.
     pub contact_scale: f64,
+    /// The sea, when the scene has waves: samples carry [`WaveSample`]s, and a recorder
+    /// that draws can draw its surface.
+    pub sea: Option<std::sync::Arc<fathom_model::waves::Sea>>,
 }
 
 impl RunInfo {
@@ -204,7 +218,9 @@ const PLANE_COLUMNS: [&str; 12] = [
 /// recorder of columns (the CSV, the Python package's arrays): per plane
 /// `<plane>_<state>` ..., the vehicle's pose, actuators and current, and the range of
 /// each sensor ray (`range_<sensor>` or `range_<sensor>_<beam>`); with contacts that push
-/// back, the contact wrench `contact_X` ... `contact_N` (body axes) before the ranges.
+/// back, the contact wrench `contact_X` ... `contact_N` (body axes); with waves, the
+/// elevation above the vehicle and the wave loads `wave_elevation`, `wave_X` ... `wave_N`;
+/// then the ranges.
 #[derive(Debug, Clone, Default)]
 pub struct Columns {
     names: Vec<String>,
@@ -213,8 +229,20 @@ pub struct Columns {
     vehicle: bool,
     actuators: usize,
     contact: bool,
+    waves: bool,
     rays: usize,
 }
+
+/// The sea's columns: the elevation (m, up) and the loads (body axes, N and N m).
+const WAVE_COLUMNS: [&str; 7] = [
+    "wave_elevation",
+    "wave_X",
+    "wave_Y",
+    "wave_Z",
+    "wave_K",
+    "wave_M",
+    "wave_N",
+];
 
 /// The contact wrench's columns: body axes, N and N m (a world that responds).
 const CONTACT_COLUMNS: [&str; 6] = [
@@ -258,6 +286,10 @@ impl Columns {
         if info.contact {
             names.extend(CONTACT_COLUMNS.iter().map(|c| (*c).to_owned()));
         }
+        let waves = info.sea.is_some();
+        if waves {
+            names.extend(WAVE_COLUMNS.iter().map(|c| (*c).to_owned()));
+        }
         let mut rays = 0;
         for sensor in info.world.iter().flat_map(|w| &w.sensors) {
             for k in 0..sensor.directions.len() {
@@ -276,6 +308,7 @@ impl Columns {
             vehicle,
             actuators: info.actuators.len(),
             contact: info.contact,
+            waves,
             rays,
         }
     }
@@ -312,6 +345,15 @@ impl Columns {
         }
         if self.contact {
             out.extend(s.contact.as_ref().map_or([0.0; 6], |c| c.wrench));
+        }
+        if self.waves {
+            match &s.waves {
+                Some(w) => {
+                    out.push(w.elevation);
+                    out.extend(w.wrench);
+                }
+                None => out.extend([f64::NAN; WAVE_COLUMNS.len()]),
+            }
         }
         out.extend((0..self.rays).map(|k| s.ranges.get(k).copied().unwrap_or(f64::NAN)));
     }

@@ -2,16 +2,27 @@
 //! water, summed (Fossen 2021, Sec. 10.2.4, eq. 10.64 with the deep-water dispersion
 //! `k = w^2 / g`), each with its own random phase.
 
-use super::DirectionalSea;
+use super::{DirectionalSea, Spheroid};
 
 /// Acceleration of gravity of the dispersion relation (m/s^2), MSS's.
 const G: f64 = 9.81;
+
+/// Which first-order loads a sea puts on a submerged spheroid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WaveLoadModel {
+    /// MSS's `spheroidRAO` as MSS computes it.
+    Mss,
+    /// The incident-wave pressure integrated over the spheroid's volume (fathom's own).
+    FroudeKrylov,
+}
 
 /// A sea surface: components `(amplitude, w, k, direction, phase)` travelling towards
 /// `main_direction + mu` (rad from north).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sea {
     components: Vec<[f64; 5]>,
+    /// Each component's `[cos b, sin b]`.
+    directions: Vec<[f64; 2]>,
 }
 
 impl Sea {
@@ -30,7 +41,14 @@ impl Sea {
                 components.push([sea.amp[i][j], w, w * w / G, main_direction + mu, phase]);
             }
         }
-        Self { components }
+        let directions = components
+            .iter()
+            .map(|c| [c[3].cos(), c[3].sin()])
+            .collect();
+        Self {
+            components,
+            directions,
+        }
     }
 
     /// The elevation (m, up positive) at north `x`, east `y` (m) and time `t` (s):
@@ -38,8 +56,94 @@ impl Sea {
     pub fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
         self.components
             .iter()
-            .map(|&[a, w, k, b, phase]| a * (w * t - k * (x * b.cos() + y * b.sin()) + phase).cos())
+            .zip(&self.directions)
+            .map(|(&[a, w, k, _, phase], &[cb, sb])| {
+                a * (w * t - k * (x * cb + y * sb) + phase).cos()
+            })
             .sum()
+    }
+
+    /// The first-order wave loads `[X Y Z K M N]` (N, N m; body axes, the heading only)
+    /// on `spheroid` with its centre at north `x`, east `y`, depth `z` (m) and heading
+    /// `psi` (rad), at time `t` (s), summed over the components, each at its phase at the
+    /// centre `theta = w t - k (x cos b + y sin b) + phase` (the elevation's; the travel of
+    /// the vehicle gives the encounter frequency) and its direction relative to the
+    /// heading, `b - psi`:
+    /// - [`WaveLoadModel::Mss`]: MSS's spheroid loads ([`Spheroid::froude_krylov`]) as
+    ///   magnitudes in phase with the elevation, `|F| A cos theta`, as MSS's RAO table holds
+    ///   them (Fossen 2021, eq. 10.96);
+    /// - [`WaveLoadModel::FroudeKrylov`]: the pressure integrated over the volume
+    ///   ([`Spheroid::incident_loads`]), `A (C cos theta + S sin theta)`.
+    ///
+    /// Above the surface (`z < 0`) the loads are those at `z = 0`: both are for a
+    /// submerged body.
+    pub fn spheroid_loads(
+        &self,
+        spheroid: &Spheroid,
+        model: WaveLoadModel,
+        [x, y, z]: [f64; 3],
+        psi: f64,
+        t: f64,
+    ) -> [f64; 6] {
+        let depth = z.max(0.0);
+        let (cos_psi, sin_psi) = (psi.cos(), psi.sin());
+        let mut tau = [0.0; 6];
+        for (&[a, w, k, _, phase], &[cb, sb]) in self.components.iter().zip(&self.directions) {
+            // cos and sin of the direction relative to the heading, b - psi.
+            let (c, s) = (cb * cos_psi + sb * sin_psi, sb * cos_psi - cb * sin_psi);
+            let theta = w * t - k * (x * cb + y * sb) + phase;
+            match model {
+                WaveLoadModel::Mss => {
+                    let f = spheroid.loads(k, c, s, depth);
+                    let wave = a * theta.cos();
+                    for (acc, f) in tau.iter_mut().zip(f) {
+                        *acc += f.abs() * wave;
+                    }
+                }
+                WaveLoadModel::FroudeKrylov => {
+                    let (cos_part, sin_part) = spheroid.incident_loads(k, c, s, depth);
+                    let (sin_t, cos_t) = theta.sin_cos();
+                    for ((acc, p), q) in tau.iter_mut().zip(cos_part).zip(sin_part) {
+                        *acc += a * (p * cos_t + q * sin_t);
+                    }
+                }
+            }
+        }
+        tau
+    }
+
+    /// The elevation (m, up positive) at time `t` on the grid of north `x0 + i dx` and east
+    /// `y0 + j dy` (`i < nx`, `j < ny`), row by row (`i` outer): [`Sea::elevation`] at each
+    /// point, computed as `Re(e^(i(w t + phase)) e^(-i k x cos b) e^(-i k y sin b))` with
+    /// the two last factors once per row and column, so a grid costs `nx + ny` sines per
+    /// component rather than `nx ny` (the values differ from [`Sea::elevation`]'s at
+    /// round-off).
+    pub fn elevation_grid(
+        &self,
+        (x0, dx, nx): (f64, f64, usize),
+        (y0, dy, ny): (f64, f64, usize),
+        t: f64,
+    ) -> Vec<f64> {
+        let mut out = vec![0.0; nx * ny];
+        let mut rows = vec![(0.0, 0.0); nx];
+        let mut cols = vec![(0.0, 0.0); ny];
+        for (&[a, w, k, _, phase], &[cb, sb]) in self.components.iter().zip(&self.directions) {
+            let (st, ct) = (w * t + phase).sin_cos();
+            for (i, r) in rows.iter_mut().enumerate() {
+                let (s, c) = (-k * (x0 + i as f64 * dx) * cb).sin_cos();
+                // a e^(i(wt + phase)) e^(-i k x cos b)
+                *r = (a * (ct * c - st * s), a * (ct * s + st * c));
+            }
+            for (j, col) in cols.iter_mut().enumerate() {
+                *col = (-k * (y0 + j as f64 * dy) * sb).sin_cos();
+            }
+            for (i, &(re, im)) in rows.iter().enumerate() {
+                for (o, &(s, c)) in out[i * ny..(i + 1) * ny].iter_mut().zip(&cols) {
+                    *o += re * c - im * s;
+                }
+            }
+        }
+        out
     }
 
     /// The number of components.

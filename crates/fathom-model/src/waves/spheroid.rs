@@ -13,7 +13,11 @@
 //! ```
 //!
 //! MSS stores the table as amplitude `|F|` with phase 0, so a load's sign (surge in a head
-//! sea, say) does not survive into the time series; the ports here keep that.
+//! sea, say) does not survive into the time series; the ports here keep that. MSS's `F3`
+//! is `rho g pi b^2`, a force per metre of length and per unit wave number: the pressure
+//! integrated over the volume gives `rho g k V` (`V = 4/3 pi a b^2`), `4/3 a k` times MSS's
+//! (0.067 for the REMUS 100 at a 8 s wave), and horizontal loads a quarter period from the
+//! heave. [`Spheroid::incident_loads`] is that integral, fathom's own.
 
 use super::SpectrumError;
 use crate::angle::octave_mod;
@@ -71,12 +75,66 @@ impl Spheroid {
     /// The signed loads `[F1 .. F6]` per m of wave amplitude at `w` (rad/s), relative
     /// direction `beta` (rad) and centre depth `zn` (m, down positive).
     pub fn froude_krylov(&self, w: f64, beta: f64, zn: f64) -> [f64; 6] {
-        let k = w * w / G;
+        self.loads(w * w / G, beta.cos(), beta.sin(), zn)
+    }
+
+    /// [`Spheroid::froude_krylov`] at wave number `k = w^2 / g` (1/m) and the relative
+    /// direction's cosine and sine.
+    pub fn loads(&self, k: f64, cos_beta: f64, sin_beta: f64, zn: f64) -> [f64; 6] {
         let f3 = RHO * G * std::f64::consts::PI * self.b.powi(2) * (-k * zn).exp();
         let r_pitch = (self.a.powi(2) - self.b.powi(2)) / (5.0 * self.a);
         let f5 = r_pitch * k * f3;
-        let (s, c) = (beta.sin(), beta.cos());
+        let (c, s) = (cos_beta, sin_beta);
         [f3 * c, f3 * s, f3, f5 * s, f5 * c, 0.0]
+    }
+
+    /// fathom's own first-order Froude-Krylov loads, per m of wave amplitude: the
+    /// incident-wave pressure `p = rho g A exp(-k z) cos(theta)` (deep water, `z` down,
+    /// `theta = w t - k xi + phase` at the centre) integrated over the spheroid,
+    /// `F = -int_V grad p dV`, `M = -int_V r x grad p dV` (Gauss), in closed form. For a
+    /// wave vector `q = (-k cos beta, -k sin beta, i k)` in body axes the ellipsoid's
+    /// transform is `int_V exp(i q.r) dV = V Phi(s)`, `Phi(s) = 3 (sin s - s cos s) / s^3`,
+    /// `s = k sqrt(a^2 - b^2) |cos beta|`, `V = 4/3 pi a b^2`; its gradient in `q` gives
+    /// the moments. With `K = rho g k V Phi(s) exp(-k zn)` and `G = Phi'(s) / s`:
+    ///
+    /// ```text
+    /// X = -K cos beta sin theta     Y = -K sin beta sin theta     Z = K cos theta
+    /// K_roll = 0   M = rho g V G (a^2 - b^2) k^2 exp(-k zn) cos beta sin theta
+    ///              N = -rho g V G (a^2 - b^2) k^2 exp(-k zn) cos beta sin beta cos theta
+    /// ```
+    ///
+    /// For a body short against the wave (`s -> 0`) these are `rho V` times the fluid's
+    /// acceleration at the centre (Fossen 2021, Sec. 10.2.1; Newman, Marine Hydrodynamics,
+    /// 1977, Sec. 6.18). Returned as the coefficients of `cos theta` and of `sin theta`.
+    pub fn incident_loads(
+        &self,
+        k: f64,
+        cos_beta: f64,
+        sin_beta: f64,
+        zn: f64,
+    ) -> ([f64; 6], [f64; 6]) {
+        use std::f64::consts::PI;
+        let (a, b) = (self.a, self.b);
+        let volume = 4.0 / 3.0 * PI * a * b * b;
+        let ecc = a * a - b * b;
+        let s = k * ecc.max(0.0).sqrt() * cos_beta.abs();
+        let (phi, g) = if s < 1e-3 {
+            // Series: Phi = 1 - s^2/10 + s^4/280, Phi'/s = -1/5 + s^2/70.
+            let s2 = s * s;
+            (1.0 - s2 / 10.0 + s2 * s2 / 280.0, -0.2 + s2 / 70.0)
+        } else {
+            let (sn, cs) = (s.sin(), s.cos());
+            let phi = 3.0 * (sn - s * cs) / s.powi(3);
+            let g = 3.0 * (s * s * sn - 3.0 * sn + 3.0 * s * cs) / s.powi(5);
+            (phi, g)
+        };
+        let decay = RHO * G * (-k * zn).exp();
+        let force = decay * k * volume * phi;
+        let moment = decay * volume * g * ecc * k * k * cos_beta;
+        let (c, sb) = (cos_beta, sin_beta);
+        let in_phase = [0.0, 0.0, force, 0.0, 0.0, -moment * sb];
+        let quadrature = [-force * c, -force * sb, 0.0, 0.0, moment, 0.0];
+        (in_phase, quadrature)
     }
 
     /// MSS `spheroidRAO(vessel, a, b, zn)`: the loads at 100 frequencies and 36 headings,

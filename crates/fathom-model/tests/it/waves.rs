@@ -263,3 +263,172 @@ fn every_wave_force_rao_equals_mss() {
     }
     assert_eq!(cases, 3);
 }
+
+/// A scene's loads ([`Sea::spheroid_loads`], the spheroid's formula at each component)
+/// against MSS's table pipeline ([`RaoLoads`], the table interpolated) on the same sea, for
+/// a REMUS 100 spheroid at rest at 3 m heading 20 deg into a JONSWAP sea over 8 directions:
+/// the two agree to the table's interpolation error (within 0.5 % of each load's largest
+/// over 200 s; measured 0.005 % in heave to 0.21 % in roll), and 2 m deeper every load is
+/// smaller.
+#[test]
+fn a_scenes_spheroid_loads_are_mss_tables_without_the_interpolation() {
+    use fathom_model::waves::{RaoLoads, Sea, SeaSpectrum, Spheroid, WaveLoadModel, directional};
+    let mut state: u64 = 0x2545_F491_4F6C_DD1D;
+    let mut uniform = move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        (state.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let drawn = directional(
+        SeaSpectrum::Jonswap { gamma: Some(3.3) },
+        1.5,
+        0.8,
+        100,
+        3.0,
+        Some(8),
+        &mut uniform,
+    )
+    .expect("a sea");
+    let phases: Vec<f64> = (0..800).map(|_| uniform()).collect();
+    let mut next = phases.iter().copied();
+    let main = 0.6;
+    let sea = Sea::new(&drawn, main, || next.next().expect("a phase"));
+    let spheroid = Spheroid::new(0.8, 0.095).expect("REMUS 100");
+    let table = spheroid.rao_table(3.0).expect("submerged");
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let phase_rows = phases
+        .chunks(8)
+        .map(|r| r.iter().map(|u| two_pi * u).collect())
+        .collect();
+    let mss = RaoLoads::new(
+        &table,
+        drawn.omega.clone(),
+        drawn.mu.clone(),
+        drawn.amp.clone(),
+        phase_rows,
+        9.81,
+    );
+    let psi = 20f64.to_radians();
+    let (mut worst, mut largest) = ([0.0f64; 6], [0.0f64; 6]);
+    let (mut deep, mut shallow) = ([0.0f64; 6], [0.0f64; 6]);
+    for k in 0..400 {
+        let t = 0.5 * f64::from(k);
+        let ours = sea.spheroid_loads(&spheroid, WaveLoadModel::Mss, [0.0, 0.0, 3.0], psi, t);
+        let (theirs, _) = mss.at(t, 0.0, psi, main);
+        let lower = sea.spheroid_loads(&spheroid, WaveLoadModel::Mss, [0.0, 0.0, 5.0], psi, t);
+        for d in 0..5 {
+            worst[d] = worst[d].max((ours[d] - theirs[d]).abs());
+            largest[d] = largest[d].max(theirs[d].abs());
+            shallow[d] += ours[d] * ours[d];
+            deep[d] += lower[d] * lower[d];
+        }
+    }
+    for d in 0..5 {
+        assert!(
+            worst[d] <= 0.005 * largest[d],
+            "dof {d}: {:e} of {:e}",
+            worst[d],
+            largest[d]
+        );
+        assert!(deep[d] < shallow[d], "dof {d}: deeper is not smaller");
+    }
+}
+
+/// fathom's own spheroid loads ([`Spheroid::incident_loads`], closed form) are the
+/// incident-wave pressure integrated over the volume: against `-sum grad p dV` and
+/// `-sum r x grad p dV` on a 90^3 midpoint grid, for a spheroid long against the wave
+/// (`s` near 1, where the short-body limit would not do) in an oblique sea, at two phases,
+/// every force and moment within 0.5 % of the largest of its kind (measured 0.3 %, the
+/// grid's); roll is zero.
+#[test]
+fn the_incident_loads_are_the_pressure_integrated_over_the_spheroid() {
+    use fathom_model::waves::Spheroid;
+    let (a, b, k, zn, beta): (f64, f64, f64, f64, f64) = (2.0, 0.5, 0.5, 3.0, 0.5);
+    let (in_phase, quad) =
+        Spheroid::new(a, b)
+            .expect("a spheroid")
+            .incident_loads(k, beta.cos(), beta.sin(), zn);
+    let n = 90;
+    let (rho_g, (cb, sb)) = (1025.0 * 9.81, (beta.cos(), beta.sin()));
+    for theta in [0.0f64, std::f64::consts::FRAC_PI_2] {
+        let mut w = [0.0f64; 6];
+        let (dx, dy) = (2.0 * a / n as f64, 2.0 * b / n as f64);
+        for i in 0..n {
+            let x = -a + (i as f64 + 0.5) * dx;
+            for j in 0..n {
+                let y = -b + (j as f64 + 0.5) * dy;
+                for l in 0..n {
+                    let z = -b + (l as f64 + 0.5) * dy;
+                    if (x / a).powi(2) + (y / b).powi(2) + (z / b).powi(2) > 1.0 {
+                        continue;
+                    }
+                    let arg = theta - k * (x * cb + y * sb);
+                    let e = rho_g * (-k * (zn + z)).exp() * dx * dy * dy;
+                    let grad = [
+                        e * k * cb * arg.sin(),
+                        e * k * sb * arg.sin(),
+                        -e * k * arg.cos(),
+                    ];
+                    let r = [x, y, z];
+                    let m = [
+                        r[1] * grad[2] - r[2] * grad[1],
+                        r[2] * grad[0] - r[0] * grad[2],
+                        r[0] * grad[1] - r[1] * grad[0],
+                    ];
+                    for d in 0..3 {
+                        w[d] -= grad[d];
+                        w[d + 3] -= m[d];
+                    }
+                }
+            }
+        }
+        let formula: Vec<f64> = (0..6)
+            .map(|d| in_phase[d] * theta.cos() + quad[d] * theta.sin())
+            .collect();
+        let scale = |r: std::ops::Range<usize>| {
+            r.map(|d| in_phase[d].abs().max(quad[d].abs()))
+                .fold(0.0, f64::max)
+        };
+        let (force, moment) = (scale(0..3), scale(3..6));
+        for d in 0..6 {
+            let s = if d < 3 { force } else { moment };
+            assert!(
+                (w[d] - formula[d]).abs() <= 0.005 * s,
+                "theta {theta}, dof {d}: integrated {:e} vs formula {:e} (scale {s:e})",
+                w[d],
+                formula[d]
+            );
+        }
+        assert!(moment > 0.0 && in_phase[3] == 0.0 && quad[3] == 0.0);
+    }
+}
+
+/// The surface on a grid is the elevation at each point (to round-off).
+#[test]
+fn the_elevation_on_a_grid_is_the_elevation_at_each_point() {
+    use fathom_model::waves::{Sea, SeaSpectrum, directional};
+    let mut u = 0.123_f64;
+    let mut uniform = move || {
+        u = (u * 997.0 + 0.311).fract();
+        u
+    };
+    let drawn = directional(
+        SeaSpectrum::Torsethaugen,
+        3.0,
+        0.6,
+        40,
+        3.0,
+        Some(6),
+        &mut uniform,
+    )
+    .expect("a sea");
+    let sea = Sea::new(&drawn, -0.4, &mut uniform);
+    let grid = sea.elevation_grid((-20.0, 2.5, 9), (5.0, 4.0, 7), 13.7);
+    for i in 0..9 {
+        for j in 0..7 {
+            let want = sea.elevation(-20.0 + 2.5 * i as f64, 5.0 + 4.0 * j as f64, 13.7);
+            assert!((grid[i * 7 + j] - want).abs() < 1e-9, "({i}, {j})");
+        }
+    }
+}

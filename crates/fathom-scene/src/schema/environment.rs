@@ -1,4 +1,5 @@
-//! `[environment]`: the matched disturbance, parametric uncertainty and the current.
+//! `[environment]`: the matched disturbance, parametric uncertainty, the current and the
+//! waves.
 
 use super::*;
 
@@ -6,6 +7,9 @@ use super::*;
 #[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EnvironmentSpec {
+    /// A directional sea: its loads on the vehicle and its surface (nonlinear plant).
+    #[serde(default, deserialize_with = "crate::table::opt")]
+    pub waves: Option<WavesSpec>,
     /// Sinusoidal matched disturbance `amplitude sin(omega t)` (an equivalent fin angle).
     #[serde(default, deserialize_with = "crate::table::opt")]
     pub disturbance: Option<Disturbance>,
@@ -136,6 +140,9 @@ impl EnvironmentSpec {
         }
         if let Some(c) = env.current {
             c.check()?;
+        }
+        if let Some(w) = env.waves {
+            w.check()?;
         }
         Ok(())
     }

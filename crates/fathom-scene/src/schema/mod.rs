@@ -17,6 +17,7 @@ mod reference;
 mod scene;
 mod simulation;
 mod vehicle;
+mod waves;
 mod world;
 
 pub use controller::*;
@@ -29,6 +30,7 @@ pub use reference::*;
 pub use scene::*;
 pub use simulation::*;
 pub use vehicle::*;
+pub use waves::*;
 pub use world::*;
 
 /// A quantity a scene gives in SI units (the key `x`: m, rad, or the input's own unit) or,

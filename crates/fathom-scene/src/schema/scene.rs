@@ -58,8 +58,8 @@ impl Scene {
     }
 
     /// Give the scene's random draws this seed: the parametric uncertainty's (when the scene
-    /// has one) and a Gauss-Markov current's. A scene without either is unchanged, and
-    /// `false` says so.
+    /// has one), a Gauss-Markov current's and the sea's. A scene without any is unchanged,
+    /// and `false` says so.
     pub fn reseed(&mut self, seed: u64) -> bool {
         let mut drawn = false;
         if let Some(u) = self.environment.uncertainty.as_mut() {
@@ -70,6 +70,10 @@ impl Scene {
             self.environment.current.as_mut().map(|c| &mut c.variation)
         {
             *s = seed;
+            drawn = true;
+        }
+        if let Some(w) = self.environment.waves.as_mut() {
+            w.seed = seed;
             drawn = true;
         }
         drawn

@@ -13,6 +13,7 @@ mod models;
 mod parts;
 mod perturb;
 mod vehicle;
+mod waves;
 
 use std::collections::BTreeMap;
 
@@ -31,6 +32,7 @@ pub use parts::{
 };
 pub use perturb::perturb_plant;
 pub use vehicle::vehicle_of;
+pub use waves::WavesPlan;
 
 use crate::SimError;
 
@@ -54,6 +56,8 @@ pub struct Plan {
     pub linear: Option<Plane>,
     /// The ocean current.
     pub current: Option<CurrentSpec>,
+    /// The sea, drawn once, and the spheroid its loads act on.
+    pub waves: Option<WavesPlan>,
     /// The matched disturbance `a sin(omega t)` on every plane input, as `(a, omega)`.
     pub disturbance: Option<(f64, f64)>,
     /// The world, when the scene has one (nonlinear plant).
@@ -290,6 +294,7 @@ impl Plan {
         let schedules = checks::schedules::<V>(scene)?;
         let hull = nominal.hull();
         check_contact(scene, &vehicle, &hull)?;
+        let waves = waves::waves_of(scene, &hull)?;
         let input_limit = PerPlane {
             steering: limit(Plane::Steering),
             diving: limit(Plane::Diving),
@@ -317,6 +322,7 @@ impl Plan {
             initial: Initial::from(&scene.vehicle.initial),
             linear,
             current: scene.environment.current,
+            waves,
             disturbance: scene
                 .environment
                 .disturbance

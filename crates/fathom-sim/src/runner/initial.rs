@@ -77,6 +77,10 @@ fn nonlinear<V: BuiltIn>(
         stepper,
         overrides: Vec::new(),
         held: (PerPlane::default(), 0.0),
+        waves: plan
+            .waves
+            .as_ref()
+            .map(|w| super::waves::WaveLoads::new(w, plan.clock.h)),
     })
 }
 

@@ -52,5 +52,6 @@ pub(crate) fn run_info(plan: &Plan, drawn: bool) -> Result<RunInfo, SimError> {
             let mp = plan.vehicle.mass_properties();
             1.0 / (mp.mass * mp.g)
         },
+        sea: plan.waves.as_ref().map(|w| w.sea.clone()),
     })
 }

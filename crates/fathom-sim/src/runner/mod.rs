@@ -20,6 +20,7 @@ mod logging;
 mod plane_loop;
 mod plant;
 mod station;
+mod waves;
 mod world_sync;
 
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -401,6 +402,7 @@ impl Run {
                 .as_ref()
                 .and_then(World::response)
                 .map(|r| r.latest().clone()),
+            waves: self.plant.waves(),
         }
     }
 

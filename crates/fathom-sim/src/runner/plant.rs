@@ -73,6 +73,10 @@ pub(crate) trait PlantSim: Send {
     }
     /// The vehicle pose and its actuators under the held inputs, if there is a vehicle.
     fn vehicle(&self) -> Option<VehicleSample>;
+    /// The sea at the vehicle and its loads over the step, when the scene has waves.
+    fn waves(&self) -> Option<crate::recorder::WaveSample> {
+        None
+    }
     /// `Err((reason, state))` when the state left sane bounds.
     fn check(&self) -> Result<(), (String, String)>;
     /// The whole plant state.
@@ -181,6 +185,8 @@ pub(crate) struct NonlinearSim<V: BuiltIn> {
     pub held: (PerPlane<Option<f64>>, f64),
     /// `M^-1` (constant for every vehicle here), for a wrench added to `tau`.
     pub m_inv: nalgebra::Matrix6<f64>,
+    /// The sea's loads, when the scene has waves.
+    pub waves: Option<super::waves::WaveLoads>,
 }
 
 impl<V: BuiltIn> NonlinearSim<V> {
@@ -205,7 +211,28 @@ impl<V: BuiltIn> NonlinearSim<V> {
         let u = self.command(inputs, t);
         self.held = (inputs, t);
         self.overrides.clear();
+        if let Some(w) = &mut self.waves {
+            w.update(t, self.x.as_slice(), &self.m_inv);
+        }
         u
+    }
+
+    /// The state derivative of `vehicle` in `current` with the held wave loads' `nu_dot`
+    /// (`waves`) added.
+    fn xdot(
+        vehicle: &V,
+        current: &Current,
+        waves: Option<&nalgebra::Vector6<f64>>,
+        x: &V::State,
+        u: &V::Command,
+    ) -> Result<V::State, ModelError> {
+        let mut xd = vehicle.xdot(x, u, current)?;
+        if let Some(a) = waves {
+            for (d, a) in xd.as_mut_slice()[..6].iter_mut().zip(a.iter()) {
+                *d += a;
+            }
+        }
+        Ok(xd)
     }
 
     /// After the step `[t, t + h)`: the current at its end.
@@ -247,7 +274,8 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
     fn step(&mut self, t: f64, h: f64, inputs: PerPlane<Option<f64>>) -> Result<(), ModelError> {
         let u = self.begin_step(inputs, t);
         let (vehicle, current) = (&self.vehicle, self.current);
-        let f = |_t: f64, x: &V::State| vehicle.xdot(x, &u, &current);
+        let waves = self.waves.as_ref().map(super::waves::WaveLoads::accel);
+        let f = |_t: f64, x: &V::State| Self::xdot(vehicle, &current, waves.as_ref(), x, &u);
         self.x = self.stepper.advance(f, t, &self.x, h)?;
         self.end_step(t, h);
         Ok(())
@@ -262,6 +290,7 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
     ) -> Result<(), ModelError> {
         let u = self.begin_step(inputs, t);
         let (current, m_inv) = (self.current, self.m_inv);
+        let waves = self.waves.as_ref().map(super::waves::WaveLoads::accel);
         let n = substeps.max(1);
         let hs = h / f64::from(n);
         for k in 0..n {
@@ -269,7 +298,7 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
             // M nu_dot = tau + tau_contact + ...: nu_dot gains M^-1 tau_contact (Fossen
             // 2021, Eq. 6.1 with the contact as an external force).
             let f = |_t: f64, x: &V::State| {
-                let mut xd = vehicle.xdot(x, &u, &current)?;
+                let mut xd = Self::xdot(vehicle, &current, waves.as_ref(), x, &u)?;
                 let a = m_inv * nalgebra::Vector6::from(wrench.wrench(x.as_slice()));
                 for (d, a) in xd.as_mut_slice()[..6].iter_mut().zip(a.iter()) {
                     *d += a;
@@ -283,6 +312,9 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
         }
         self.end_step(t, h);
         Ok(())
+    }
+    fn waves(&self) -> Option<crate::recorder::WaveSample> {
+        self.waves.as_ref().map(super::waves::WaveLoads::sample)
     }
     fn vehicle(&self) -> Option<VehicleSample> {
         let s = self.x.as_slice();

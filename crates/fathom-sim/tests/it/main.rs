@@ -14,6 +14,7 @@ mod runner;
 mod stepping;
 mod sweep;
 mod vehicles;
+mod waves;
 mod world;
 
 use std::path::Path;

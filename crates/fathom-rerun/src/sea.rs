@@ -1,0 +1,122 @@
+//! The sea of a scene with waves: each run's elevation above the vehicle and the wave
+//! loads as plots (`plots/waves/<quantity>/<run>`), and, for the first run, the surface as
+//! a moving mesh (`world/sea`).
+
+use std::sync::Arc;
+
+use fathom_model::waves::Sea;
+use fathom_sim::RecordError;
+use rerun::RecordingStream;
+
+use crate::backend;
+use crate::worker::{Series, Stream};
+
+/// The plotted quantities of a row `[x y elevation X Y Z K M N]`: name and index.
+pub(crate) const QUANTITIES: [(&str, usize); 4] =
+    [("elevation", 2), ("surge", 3), ("heave", 5), ("pitch", 7)];
+
+/// The surface is drawn this often (s of simulated time).
+const SURFACE_PERIOD: f64 = 1.0;
+/// Half the side of the square of surface drawn around the vehicle (m), and its vertices
+/// per side.
+const SURFACE_HALF: f64 = 40.0;
+const SURFACE_N: usize = 41;
+
+/// A run's wave plots, and for the first run the surface.
+pub(crate) struct WaveStream {
+    series: Vec<Series>,
+    surface: Option<Surface>,
+}
+
+/// The surface around the vehicle, drawn every [`SURFACE_PERIOD`].
+struct Surface {
+    sea: Arc<Sea>,
+    next: f64,
+    triangles: Vec<[u32; 3]>,
+}
+
+impl WaveStream {
+    /// The stream of run `run`; `surface` draws the sea (the first run's).
+    pub(crate) fn new(run: &str, sea: Option<Arc<Sea>>) -> Self {
+        let n = SURFACE_N as u32;
+        let triangles = (0..n - 1)
+            .flat_map(|i| (0..n - 1).map(move |j| (i, j)))
+            .flat_map(|(i, j)| {
+                let k = i * n + j;
+                [[k, k + 1, k + n], [k + 1, k + n + 1, k + n]]
+            })
+            .collect();
+        Self {
+            series: QUANTITIES
+                .iter()
+                .map(|(q, _)| Series::new(format!("plots/waves/{q}/{run}"), 1, true))
+                .collect(),
+            surface: sea.map(|sea| Surface {
+                sea,
+                next: 0.0,
+                triangles,
+            }),
+        }
+    }
+}
+
+impl Surface {
+    /// The elevation over the square around `(x, y)` at `t`, as a mesh (NED: z = -eta),
+    /// shaded from deep blue (troughs) to pale (crests) over +-2 m.
+    fn log(&self, rec: &RecordingStream, t: f64, x: f64, y: f64) -> Result<(), RecordError> {
+        let step = 2.0 * SURFACE_HALF / (SURFACE_N - 1) as f64;
+        let (x0, y0) = (x - SURFACE_HALF, y - SURFACE_HALF);
+        let grid = self
+            .sea
+            .elevation_grid((x0, step, SURFACE_N), (y0, step, SURFACE_N), t);
+        let mut vertices = Vec::with_capacity(SURFACE_N * SURFACE_N);
+        let mut colours = Vec::with_capacity(SURFACE_N * SURFACE_N);
+        for i in 0..SURFACE_N {
+            for j in 0..SURFACE_N {
+                let (n, e) = (x0 + i as f64 * step, y0 + j as f64 * step);
+                let eta = grid[i * SURFACE_N + j];
+                vertices.push([n as f32, e as f32, -eta as f32]);
+                let shade = ((eta + 2.0) / 4.0).clamp(0.0, 1.0);
+                let mix = |lo: f64, hi: f64| (lo + (hi - lo) * shade) as u8;
+                colours.push(rerun::Color::from_unmultiplied_rgba(
+                    mix(20.0, 170.0),
+                    mix(60.0, 210.0),
+                    mix(120.0, 240.0),
+                    150,
+                ));
+            }
+        }
+        rec.set_duration_secs("sim_time", t);
+        rec.log(
+            "world/sea",
+            &rerun::Mesh3D::new(vertices)
+                .with_triangle_indices(self.triangles.iter().map(|&[a, b, c]| [a, b, c]))
+                .with_vertex_colors(colours),
+        )
+        .map_err(backend)
+    }
+}
+
+impl Stream for WaveStream {
+    fn width(&self) -> usize {
+        9
+    }
+
+    fn row(&mut self, rec: &RecordingStream, t: f64, r: &[f64]) -> Result<(), RecordError> {
+        for (s, (_, k)) in self.series.iter_mut().zip(QUANTITIES) {
+            s.add(t, &r[k..=k]);
+            s.send_full(rec)?;
+        }
+        if let Some(surface) = &mut self.surface
+            && t >= surface.next
+        {
+            surface.next = t + SURFACE_PERIOD;
+            surface.log(rec, t, r[0], r[1])?;
+        }
+        Ok(())
+    }
+
+    fn flush(&mut self, rec: &RecordingStream) -> Result<(), RecordError> {
+        self.series.iter_mut().try_for_each(|s| s.finish(rec))
+    }
+}
