@@ -337,6 +337,7 @@ kind = "constant"
 value = 10.0
 [environment]
 current = { speed = 0.1 }
+waves = { hs = 1.0, peak_period = 8.0 }
 [[controller]]
 name = "a"
 steering = { kind = "ude-smc", surface = [0.01, 0.08, 0.05] }
@@ -363,6 +364,10 @@ max_range = 50.0
             panic!("the kinds of the minimal scene");
         };
         let current = s.environment.current.expect("current");
+        let waves = s.environment.waves.expect("waves");
+        assert_eq!(waves.spectrum, WaveSpectrumSpec::Jonswap { gamma: None });
+        assert_eq!(waves.loads, WaveLoadsSpec::FroudeKrylov);
+        assert_eq!((waves.direction_deg, waves.directions), (0.0, None));
         let world = s.world.expect("world");
         let sensor = &world.sensors[0];
         let SensorKind::Sonar { beams, fov_deg } = sensor.kind else {
@@ -389,6 +394,8 @@ max_range = 50.0
             ),
             ("`direction_deg`", vec![current.direction_deg]),
             ("`vertical`", vec![current.vertical]),
+            ("`components`", vec![f64::from(waves.components)]),
+            ("`max_frequency`", vec![waves.max_frequency]),
             ("`rate`", vec![sensor.rate]),
             ("`noise_std`", vec![sensor.noise_std]),
             ("`beams`, `fov_deg`", vec![beams as f64, fov_deg]),
