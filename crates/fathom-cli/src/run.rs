@@ -164,8 +164,15 @@ fn summary_line(m: &RunMetrics) -> String {
     }
     if let Some(s) = m.station {
         parts.push(format!(
-            "station RMS {:.3} m (max {:.3} m), depth RMS {:.4} m, heading RMS {:.2} deg",
-            s.rms_horizontal, s.max_horizontal, s.rms_depth, s.rms_heading_deg
+            "station RMS {:.3} m (max {:.3} m), depth RMS {:.4} m, heading RMS {:.2} deg, \
+             unmet force max {:.1} N and moment max {:.2} N m ({:.1} s short by over 1 %)",
+            s.rms_horizontal,
+            s.max_horizontal,
+            s.rms_depth,
+            s.rms_heading_deg,
+            s.unmet_force_max,
+            s.unmet_moment_max,
+            s.unmet_secs
         ));
     }
     if let Some(c) = m.collisions.first() {

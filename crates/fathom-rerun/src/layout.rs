@@ -91,6 +91,33 @@ pub(crate) fn log_statics(rec: &RecordingStream, info: &RunInfo) -> Result<(), R
         }
         sensor_styles(rec, info, i)?;
         wave_styles(rec, info, i)?;
+        allocation_styles(rec, info, i)?;
+    }
+    Ok(())
+}
+
+/// The names and colours of run `i`'s allocation series: commanded solid, unmet pale.
+fn allocation_styles(rec: &RecordingStream, info: &RunInfo, i: usize) -> Result<(), RecordError> {
+    if !info.allocation {
+        return Ok(());
+    }
+    let run = &info.runs[i];
+    let [r, g, b] = colour(i);
+    let (solid, pale) = (
+        rerun::Color::from_rgb(r, g, b),
+        rerun::Color::from_rgb(r / 2 + 127, g / 2 + 127, b / 2 + 127),
+    );
+    for (q, unit) in crate::station::QUANTITIES {
+        rec.log_static(
+            format!("plots/station/{q}/{run}"),
+            &rerun::SeriesLines::new()
+                .with_names([
+                    format!("{q} commanded ({unit}) {run}"),
+                    format!("{q} unmet ({unit}) {run}"),
+                ])
+                .with_colors([solid, pale]),
+        )
+        .map_err(backend)?;
     }
     Ok(())
 }
@@ -265,6 +292,17 @@ fn blueprint(rec: &RecordingStream, info: &RunInfo) -> Result<(), RecordError> {
             })
             .collect();
         tabs.push(Grid::new(views).with_name("sensors").into());
+    }
+    if info.allocation {
+        let views: Vec<ContainerLike> = crate::station::QUANTITIES
+            .iter()
+            .map(|(q, _)| {
+                TimeSeriesView::new(format!("station {q}"))
+                    .with_origin(format!("plots/station/{q}"))
+                    .into()
+            })
+            .collect();
+        tabs.insert(0, Grid::new(views).with_name("station").into());
     }
     if info.sea.is_some() {
         let views: Vec<ContainerLike> = crate::sea::QUANTITIES

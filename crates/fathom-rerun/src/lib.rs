@@ -19,6 +19,8 @@
 //! - with waves: `world/sea`, the surface around the first run's vehicle (a mesh, every
 //!   simulated second), and `plots/waves/<elevation|surge|heave|pitch>/<controller>`, the
 //!   elevation above the vehicle (m) and the wave loads X, Z (N) and M (N m)
+//! - with station keeping: `plots/station/<force|moment>/<controller>`, the norms of the
+//!   commanded force (N) or moment (N m) and of the part the thrusters could not give
 //! - `events/<controller>`: text log of events (a run that stopped early and why).
 //!
 //! This is the only library crate that names rerun; f64 becomes f32 here.
@@ -46,6 +48,7 @@
 mod decimate;
 mod layout;
 mod sea;
+mod station;
 mod worker;
 
 use std::path::Path;
@@ -82,6 +85,8 @@ struct RunRows {
     ranges: Option<Rows>,
     /// The sea at the vehicle, with waves.
     waves: Option<Rows>,
+    /// Station keeping's allocation.
+    allocation: Option<Rows>,
     /// The previous sample had contact forces drawn (so the next without clears them).
     touching: bool,
 }
@@ -282,6 +287,7 @@ impl RerunRecorder {
             pose: None,
             ranges: None,
             waves: None,
+            allocation: None,
             touching: false,
         };
         for (slot, plane) in rows.planes.iter_mut().zip(Plane::ALL) {
@@ -302,6 +308,10 @@ impl RerunRecorder {
         if let Some(sea) = &info.sea {
             let stream = sea::WaveStream::new(run, (i == 0).then(|| sea.clone()));
             rows.waves = Some(worker.declare(Box::new(stream))?);
+        }
+        if info.allocation {
+            let stream = station::AllocationStream::new(run);
+            rows.allocation = Some(worker.declare(Box::new(stream))?);
         }
         Ok(rows)
     }
@@ -346,6 +356,10 @@ impl Recorder for RerunRecorder {
             let [x, y] = [v.eta[0], v.eta[1]];
             let row = [x, y, w.elevation];
             let row: Vec<f64> = row.into_iter().chain(w.wrench).collect();
+            buffer.push(worker, s.t, &row)?;
+        }
+        if let (Some(buffer), Some(a)) = (&mut rows.allocation, &s.allocation) {
+            let row: Vec<f64> = a.wrench.iter().chain(&a.unmet).copied().collect();
             buffer.push(worker, s.t, &row)?;
         }
         if let Some(c) = &s.contact {

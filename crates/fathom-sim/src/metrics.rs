@@ -87,6 +87,18 @@ pub struct StationMetrics {
     pub rms_depth: f64,
     /// RMS heading error (deg).
     pub rms_heading_deg: f64,
+    /// Over the whole run: RMS and largest norm of the force the thrusters could not give
+    /// of the commanded one (N) ...
+    pub unmet_force_rms: f64,
+    /// ...
+    pub unmet_force_max: f64,
+    /// ... and of the moment (N m) ...
+    pub unmet_moment_rms: f64,
+    /// ...
+    pub unmet_moment_max: f64,
+    /// ... and the time (s) during which more than 1 % of the commanded force or moment
+    /// was not given (saturated thrusters, or a direction the allocation does not span).
+    pub unmet_secs: f64,
 }
 
 /// Accumulates [`StationMetrics`].
@@ -96,6 +108,17 @@ pub struct StationAccumulator {
     sums: [f64; 3],
     max: f64,
     n: u64,
+    /// Unmet force and moment: sums of squares, largest, instants, seconds.
+    unmet_sums: [f64; 2],
+    unmet_max: [f64; 2],
+    unmet_n: u64,
+    unmet_secs: f64,
+}
+
+/// The norms of the force and the moment of a wrench `[X Y Z K M N]`.
+fn norms(w: &[f64; 6]) -> [f64; 2] {
+    let n = |a: &[f64]| a.iter().map(|v| v * v).sum::<f64>().sqrt();
+    [n(&w[..3]), n(&w[3..])]
 }
 
 impl StationAccumulator {
@@ -117,14 +140,39 @@ impl StationAccumulator {
         self.max = self.max.max(horizontal);
         self.n += 1;
     }
+    /// One control instant's commanded wrench `tau` and the part `unmet` the allocation
+    /// could not give, held for `period` (s).
+    pub fn add_unmet(&mut self, tau: &[f64; 6], unmet: &[f64; 6], period: f64) {
+        let (asked, short) = (norms(tau), norms(unmet));
+        for ((sum, max), s) in self
+            .unmet_sums
+            .iter_mut()
+            .zip(&mut self.unmet_max)
+            .zip(short)
+        {
+            *sum += s * s;
+            *max = max.max(s);
+        }
+        if (0..2).any(|k| short[k] > 0.01 * asked[k] && short[k] > 1e-9) {
+            self.unmet_secs += period;
+        }
+        self.unmet_n += 1;
+    }
+
     /// The metrics; none before the settling window ended.
     pub fn finish(&self) -> Option<StationMetrics> {
         let rms = |s: f64| (s / self.n as f64).sqrt();
+        let unmet_rms = |s: f64| (s / self.unmet_n.max(1) as f64).sqrt();
         (self.n > 0).then(|| StationMetrics {
             rms_horizontal: rms(self.sums[0]),
             max_horizontal: self.max,
             rms_depth: rms(self.sums[1]),
             rms_heading_deg: rms(self.sums[2]).to_degrees(),
+            unmet_force_rms: unmet_rms(self.unmet_sums[0]),
+            unmet_force_max: self.unmet_max[0],
+            unmet_moment_rms: unmet_rms(self.unmet_sums[1]),
+            unmet_moment_max: self.unmet_max[1],
+            unmet_secs: self.unmet_secs,
         })
     }
 }

@@ -48,6 +48,16 @@ pub struct WaveSample {
     pub wrench: [f64; 6],
 }
 
+/// Station keeping's allocation at the last control instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AllocationSample {
+    /// The body wrench commanded `[X Y Z K M N]` (N, N m).
+    pub wrench: [f64; 6],
+    /// The part of it the thrusters could not give (saturated, or a direction the
+    /// allocation does not span).
+    pub unmet: [f64; 6],
+}
+
 /// Everything logged at one instant of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sample {
@@ -67,6 +77,8 @@ pub struct Sample {
     pub contact: Option<crate::contact::ContactSample>,
     /// The sea at the vehicle, when the scene has waves.
     pub waves: Option<WaveSample>,
+    /// Station keeping's wrench and what the allocation could not give of it.
+    pub allocation: Option<AllocationSample>,
 }
 
 impl Sample {
@@ -123,6 +135,9 @@ pub struct RunInfo {
     /// The sea, when the scene has waves: samples carry [`WaveSample`]s, and a recorder
     /// that draws can draw its surface.
     pub sea: Option<std::sync::Arc<fathom_model::waves::Sea>>,
+    /// `true` when a controller set keeps station: its samples carry
+    /// [`AllocationSample`]s.
+    pub allocation: bool,
 }
 
 impl RunInfo {
@@ -220,7 +235,9 @@ const PLANE_COLUMNS: [&str; 12] = [
 /// each sensor ray (`range_<sensor>` or `range_<sensor>_<beam>`); with contacts that push
 /// back, the contact wrench `contact_X` ... `contact_N` (body axes); with waves, the
 /// elevation above the vehicle and the wave loads `wave_elevation`, `wave_X` ... `wave_N`;
-/// then the ranges.
+/// with station keeping, the commanded wrench `station_X` ... `station_N` and the part the
+/// allocation could not give `unmet_X` ... `unmet_N` (NaN in a run that does not keep
+/// station); then the ranges.
 #[derive(Debug, Clone, Default)]
 pub struct Columns {
     names: Vec<String>,
@@ -230,8 +247,25 @@ pub struct Columns {
     actuators: usize,
     contact: bool,
     waves: bool,
+    allocation: bool,
     rays: usize,
 }
+
+/// The allocation's columns: the commanded wrench and its unmet part (N, N m).
+const ALLOCATION_COLUMNS: [&str; 12] = [
+    "station_X",
+    "station_Y",
+    "station_Z",
+    "station_K",
+    "station_M",
+    "station_N",
+    "unmet_X",
+    "unmet_Y",
+    "unmet_Z",
+    "unmet_K",
+    "unmet_M",
+    "unmet_N",
+];
 
 /// The sea's columns: the elevation (m, up) and the loads (body axes, N and N m).
 const WAVE_COLUMNS: [&str; 7] = [
@@ -290,6 +324,9 @@ impl Columns {
         if waves {
             names.extend(WAVE_COLUMNS.iter().map(|c| (*c).to_owned()));
         }
+        if info.allocation {
+            names.extend(ALLOCATION_COLUMNS.iter().map(|c| (*c).to_owned()));
+        }
         let mut rays = 0;
         for sensor in info.world.iter().flat_map(|w| &w.sensors) {
             for k in 0..sensor.directions.len() {
@@ -309,6 +346,7 @@ impl Columns {
             actuators: info.actuators.len(),
             contact: info.contact,
             waves,
+            allocation: info.allocation,
             rays,
         }
     }
@@ -353,6 +391,12 @@ impl Columns {
                     out.extend(w.wrench);
                 }
                 None => out.extend([f64::NAN; WAVE_COLUMNS.len()]),
+            }
+        }
+        if self.allocation {
+            match &s.allocation {
+                Some(a) => out.extend(a.wrench.iter().chain(&a.unmet)),
+                None => out.extend([f64::NAN; ALLOCATION_COLUMNS.len()]),
             }
         }
         out.extend((0..self.rays).map(|k| s.ranges.get(k).copied().unwrap_or(f64::NAN)));

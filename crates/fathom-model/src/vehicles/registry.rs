@@ -122,8 +122,12 @@ pub trait BuiltIn: Actuated + Clone + std::fmt::Debug + Into<super::AnyVehicle> 
     }
 
     /// The commands that give the body wrench `tau` through the vehicle's thrust
-    /// allocation (within the actuators' limits); none for a vehicle without one.
-    fn commands_for_wrench(&self, tau: &nalgebra::Vector6<f64>) -> Option<Self::Command> {
+    /// allocation (within the actuators' limits), and the part of `tau` they cannot give
+    /// (N, N m; body axes); none for a vehicle without an allocation.
+    fn allocate_wrench(
+        &self,
+        tau: &nalgebra::Vector6<f64>,
+    ) -> Option<(Self::Command, nalgebra::Vector6<f64>)> {
         let _ = tau;
         None
     }

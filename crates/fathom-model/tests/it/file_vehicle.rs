@@ -320,3 +320,72 @@ fn a_full_quadratic_damping_matrix_equals_its_diagonal_form_when_diagonal() {
         "{err}"
     );
 }
+
+/// With unequal weights the allocation is MSS's weighted pseudo-inverse
+/// (`allocPseudoinverse`, ported as `fathom_model::allocation::pseudoinverse`, with the
+/// thrusters' thrust per unit command as `K` = 1 and K's columns as the configuration):
+/// the same thrusts within 1e-12 N, the wrench given exactly, at a lower weighted cost than
+/// the unweighted allocation's; a weight that is not > 0 is refused at its key.
+#[test]
+fn weighted_allocation_is_mss_allocpseudoinverse() {
+    use nalgebra::DVector;
+    let mut spec = VehicleFile::default();
+    let weights = [1.0, 4.0, 1.0, 4.0, 2.0, 0.5, 2.0, 0.5];
+    for (t, w) in spec.thrusters.iter_mut().zip(weights) {
+        t.weight = w;
+    }
+    let v = FileVehicle::new(spec.clone()).expect("builds");
+    let plain = FileVehicle::new(VehicleFile::default()).expect("builds");
+    let tau = Vector6::new(12.0, -5.0, 8.0, 0.4, -0.3, 1.2);
+    let ours = v.allocate(&tau);
+    let mss = fathom_model::allocation::pseudoinverse(
+        &[1.0; 8],
+        v.allocation(),
+        &weights,
+        &DVector::from_column_slice(tau.as_slice()),
+    )
+    .expect("full rank");
+    assert!((&ours - &mss).amax() < 1e-12, "{ours} vs MSS {mss}");
+    let k = DVector::from_column_slice(tau.as_slice());
+    assert!((v.allocation() * &ours - k).amax() < 1e-12);
+    // Of the thrusts that give tau, ours cost the least sum w T^2: less than the plain
+    // pseudo-inverse's, which give tau as well.
+    let cost = |t: &DVector<f64>| t.iter().zip(weights).map(|(t, w)| w * t * t).sum::<f64>();
+    let light = plain.allocate(&tau);
+    assert!(
+        cost(&ours) < cost(&light),
+        "{} vs {}",
+        cost(&ours),
+        cost(&light)
+    );
+    spec.thrusters[2].weight = 0.0;
+    let err = FileVehicle::new(spec).expect_err("a zero weight");
+    assert!(err.to_string().contains("thruster[2].weight"), "{err}");
+}
+
+/// The allocation says what it cannot give: nothing within the thrusters' limits; beyond
+/// them, the wrench asked less `K T` of the saturated commands, and the commands at their
+/// limits.
+#[test]
+fn the_allocation_reports_the_wrench_its_saturated_thrusters_cannot_give() {
+    let v = FileVehicle::new(VehicleFile::default()).expect("builds");
+    let small = Vector6::new(10.0, -4.0, 6.0, 0.2, -0.1, 1.0);
+    let a = v.allocation_for(&small);
+    assert!(a.unmet.amax() < 1e-9, "{}", a.unmet);
+    let big = Vector6::new(400.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    let a = v.allocation_for(&big);
+    assert!(
+        a.commands
+            .iter()
+            .take(4)
+            .all(|c| (c.abs() - 1.0).abs() < 1e-15),
+        "{}",
+        a.commands
+    );
+    assert_eq!(a.unmet, big - v.wrench(a.commands.as_slice()));
+    assert!(
+        a.unmet[0] > 200.0,
+        "most of 400 N is not given: {}",
+        a.unmet
+    );
+}

@@ -49,7 +49,7 @@ pub(super) fn schedules<V: BuiltIn>(
 /// Refuse station keeping on a vehicle without a thrust allocation.
 pub(super) fn check_station<V: BuiltIn>(scene: &Scene, v: &V) -> Result<(), SimError> {
     for (ci, set) in scene.controllers.iter().enumerate() {
-        if set.station.is_some() && v.commands_for_wrench(&nalgebra::Vector6::zeros()).is_none() {
+        if set.station.is_some() && v.allocate_wrench(&nalgebra::Vector6::zeros()).is_none() {
             return Err(unsupported(
                 &format!("controller[{ci}].station"),
                 format!(

@@ -53,5 +53,6 @@ pub(crate) fn run_info(plan: &Plan, drawn: bool) -> Result<RunInfo, SimError> {
             1.0 / (mp.mass * mp.g)
         },
         sea: plan.waves.as_ref().map(|w| w.sea.clone()),
+        allocation: plan.sets.iter().any(|s| s.station.is_some()),
     })
 }

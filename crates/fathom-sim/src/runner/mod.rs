@@ -322,7 +322,9 @@ impl Run {
         };
         if let Some(v) = self.plant.vehicle() {
             let tau = st.wrench(t, &v);
-            self.plant.hold_wrench(tau);
+            if let Some(unmet) = self.plant.hold_wrench(tau) {
+                st.allocated(tau, unmet);
+            }
         }
     }
 
@@ -403,6 +405,7 @@ impl Run {
                 .and_then(World::response)
                 .map(|r| r.latest().clone()),
             waves: self.plant.waves(),
+            allocation: self.station.as_ref().map(|s| s.latest),
         }
     }
 

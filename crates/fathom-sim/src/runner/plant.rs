@@ -91,10 +91,11 @@ pub(crate) trait PlantSim: Send {
     /// override of the step still wins).
     fn schedule_command(&mut self, index: usize, value: f64);
     /// Hold the commands that give the body wrench `tau` (through the vehicle's thrust
-    /// allocation) from this step on; `false` when the plant has none.
-    fn hold_wrench(&mut self, tau: [f64; 6]) -> bool {
+    /// allocation) from this step on, and say what part of `tau` they cannot give; none
+    /// when the plant has no allocation.
+    fn hold_wrench(&mut self, tau: [f64; 6]) -> Option<[f64; 6]> {
         let _ = tau;
-        false
+        None
     }
 }
 
@@ -369,16 +370,11 @@ impl<V: BuiltIn> PlantSim for NonlinearSim<V> {
     fn schedule_command(&mut self, index: usize, value: f64) {
         self.base.as_mut_slice()[index] = value;
     }
-    fn hold_wrench(&mut self, tau: [f64; 6]) -> bool {
-        match self
+    fn hold_wrench(&mut self, tau: [f64; 6]) -> Option<[f64; 6]> {
+        let (u, unmet) = self
             .vehicle
-            .commands_for_wrench(&nalgebra::Vector6::from(tau))
-        {
-            Some(u) => {
-                self.base = u;
-                true
-            }
-            None => false,
-        }
+            .allocate_wrench(&nalgebra::Vector6::from(tau))?;
+        self.base = u;
+        Some(unmet.into())
     }
 }

@@ -13,6 +13,9 @@ pub(crate) struct StationLoop {
     period: f64,
     integral: [f64; 6],
     pub acc: StationAccumulator,
+    /// The wrench commanded at the last control instant and what the allocation could not
+    /// give of it.
+    pub latest: crate::recorder::AllocationSample,
 }
 
 /// `a` wrapped into `(-pi, pi]`.
@@ -32,7 +35,15 @@ impl StationLoop {
             period,
             integral: [0.0; 6],
             acc: StationAccumulator::new(settle),
+            latest: crate::recorder::AllocationSample::default(),
         }
+    }
+
+    /// The allocation's answer to the wrench `tau` of this control instant: `unmet`, the
+    /// part it could not give.
+    pub fn allocated(&mut self, tau: [f64; 6], unmet: [f64; 6]) {
+        self.acc.add_unmet(&tau, &unmet, self.period);
+        self.latest = crate::recorder::AllocationSample { wrench: tau, unmet };
     }
 
     /// The body wrench `[X Y Z K M N]` at the control instant `t` for the vehicle `v`.

@@ -232,7 +232,7 @@ fn slides_with_coulomb_friction(seabed: &str) {
     };
     // 40 N ahead through the allocation: more than mu (W - B) = 0.4 x 14 N, so it slides.
     let tau = nalgebra::Vector6::new(40.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    let commands = v.commands_for_wrench(&tau).expect("an allocation");
+    let (commands, _) = v.allocate_wrench(&tau).expect("an allocation");
     let tr = trace(&sc, |run| {
         for (i, c) in commands.iter().enumerate() {
             run.set_command(&format!("c_{}", i + 1), *c)

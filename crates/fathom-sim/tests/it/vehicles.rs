@@ -320,6 +320,8 @@ fn the_bluerov2_heavy_keeps_station_in_a_current() {
     // Back on station within the 20 s settling window, then held against 0.2 m/s.
     assert!(s.rms_horizontal < 0.1 && s.max_horizontal < 0.2, "{s:?}");
     assert!(s.rms_depth < 0.02 && s.rms_heading_deg < 1.0, "{s:?}");
+    // Its thrusters give every wrench the loop asks: nothing unmet.
+    assert!(s.unmet_force_max < 1e-9 && s.unmet_secs == 0.0, "{s:?}");
     // It started 1.4 m off station and 1 m high: it had to move.
     let first = mem.samples[0].1.vehicle.expect("vehicle");
     assert!(first.eta[0].hypot(first.eta[1]) > 1.0);
@@ -342,6 +344,31 @@ fn the_bluerov2_heavy_keeps_station_in_a_current() {
     assert!(
         pd.rms_horizontal > 3.0 * s.rms_horizontal,
         "PD {pd:?} vs PID {s:?}"
+    );
+}
+
+/// In 0.7 m/s the thrusters saturate: the allocation reports the wrench they could not
+/// give, in the metrics and each sample, and it is what the commanded wrench less the
+/// thrusters' own wrench says; the vehicle is pushed off station.
+#[test]
+fn a_current_beyond_the_thrusters_leaves_a_wrench_unmet_and_says_so() {
+    let scene = scene_file("scenes/missions/bluerov2_station_current.toml");
+    let (outcome, mem) = run(&scene);
+    assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
+    let s = outcome.metrics[0].station.expect("station metrics");
+    assert!(s.unmet_force_max > 10.0 && s.unmet_secs > 5.0, "{s:?}");
+    assert!(s.max_horizontal > 0.5, "pushed off station: {s:?}");
+    let info = mem.info.as_ref().expect("info");
+    assert!(info.allocation);
+    let worst = mem
+        .samples
+        .iter()
+        .filter_map(|(_, x)| x.allocation)
+        .map(|a| a.unmet[..3].iter().map(|v| v * v).sum::<f64>().sqrt())
+        .fold(0.0, f64::max);
+    assert!(
+        (worst - s.unmet_force_max).abs() <= 1e-9 * worst.max(1.0),
+        "{worst} vs {s:?}"
     );
 }
 

@@ -41,7 +41,10 @@ fn waves_heave_the_vehicle_and_less_at_depth() {
     let mut calm = waves_scene(60.0);
     calm.environment.waves = None;
     let (calm_sd, calm_z, ok) = heave(&calm);
-    assert!(ok && calm_z.abs() < f64::MIN_POSITIVE, "no wave loads in a calm sea");
+    assert!(
+        ok && calm_z.abs() < f64::MIN_POSITIVE,
+        "no wave loads in a calm sea"
+    );
     let (sd3, z3, ok3) = heave(&waves_scene(60.0));
     let mut deep = waves_scene(60.0);
     deep.vehicle.initial.z = Some(15.0);

@@ -142,8 +142,9 @@ impl BuiltIn for FileVehicle {
             out[n + j] = crate::actuator::sat(a[n + j], f.limit);
         }
     }
-    fn commands_for_wrench(&self, tau: &Vector6<f64>) -> Option<FileCommand> {
-        Some(self.commands_for(tau))
+    fn allocate_wrench(&self, tau: &Vector6<f64>) -> Option<(FileCommand, Vector6<f64>)> {
+        let a = self.allocation_for(tau);
+        Some((a.commands, a.unmet))
     }
     fn base_params(definition: Option<&VehicleFile>) -> VehicleFile {
         definition.cloned().unwrap_or_default()

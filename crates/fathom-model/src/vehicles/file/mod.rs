@@ -135,9 +135,22 @@ pub struct FileVehicle {
     thrusters: Vec<Thruster>,
     /// The fins, whose command slots follow the thrusters'.
     fins: Vec<Fin>,
-    /// The allocation matrix K (6 x thrusters) and its Moore-Penrose pseudo-inverse.
+    /// The allocation matrix K (6 x thrusters) and its weighted pseudo-inverse.
     allocation: DMatrix<f64>,
     allocation_pinv: DMatrix<f64>,
+}
+
+/// A wrench through the allocation: the commands, what they deliver within the thrusters'
+/// limits, and what they cannot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Allocated {
+    /// The thruster commands (within their limits).
+    pub commands: FileCommand,
+    /// The wrench the commands give, `K T(u)` (N, N m; body axes).
+    pub delivered: Vector6<f64>,
+    /// The wrench asked for less the delivered one: what the thrusters' limits, or a
+    /// direction `K` does not span, leave out.
+    pub unmet: Vector6<f64>,
 }
 
 fn file_err(key: impl Into<String>, message: impl Into<String>) -> ModelError {
@@ -202,15 +215,7 @@ impl FileVehicle {
         let (d_linear, d_quadratic) = damping(&spec.damping)?;
         let (thrusters, allocation) = thrusters(&spec)?;
         let fins = fins(&spec, thrusters.len())?;
-        // (nalgebra's SVD refuses an empty matrix: a vehicle without thrusters.)
-        let allocation_pinv = if thrusters.is_empty() {
-            DMatrix::zeros(0, 6)
-        } else {
-            allocation
-                .clone()
-                .pseudo_inverse(1e-12)
-                .map_err(|e| file_err("thruster", e.to_string()))?
-        };
+        let allocation_pinv = weighted_pinv(&allocation, &spec)?;
         Ok(Self {
             weight: mass * g,
             spec,
@@ -256,8 +261,9 @@ impl FileVehicle {
         c_rb_from_cg(self.spec.rigid_body.mass, &self.r_g, &self.i_g, nu_2) + m2c(&self.m_a, nu_r)
     }
 
-    /// The thrusts (N) that give the body wrench `tau` by the pseudo-inverse of K (the
-    /// least-squares, least-thrust solution; exact where K has full row rank).
+    /// The thrusts (N) that give the body wrench `tau` by the weighted pseudo-inverse of K
+    /// (the least-squares solution of least `sum w_i T_i^2`; exact where K has full row
+    /// rank, where it is MSS's `allocPseudoinverse`).
     pub fn allocate(&self, tau: &Vector6<f64>) -> DVector<f64> {
         &self.allocation_pinv * DVector::from_column_slice(tau.as_slice())
     }
@@ -277,6 +283,18 @@ impl FileVehicle {
             };
         }
         u
+    }
+
+    /// The commands for the wrench `tau` ([`FileVehicle::commands_for`]), the wrench they
+    /// deliver and the part of `tau` they do not.
+    pub fn allocation_for(&self, tau: &Vector6<f64>) -> Allocated {
+        let commands = self.commands_for(tau);
+        let delivered = self.wrench(commands.as_slice());
+        Allocated {
+            commands,
+            delivered,
+            unmet: tau - delivered,
+        }
     }
 
     /// The thrust (N) of thruster `i` at value `a`, within its limits.
@@ -504,6 +522,33 @@ fn damping(d: &DampingSpec) -> Result<(Matrix6<f64>, Quadratic), ModelError> {
 }
 
 /// The thrusters and the allocation matrix from their geometry.
+/// `W^-1/2 (K W^-1/2)^+`: the weighted pseudo-inverse of the allocation `K` with the
+/// thrusters' weights `W`, by the SVD (so it holds where K has not full row rank, and is
+/// `W^-1 K' (K W^-1 K')^-1`, MSS's `allocPseudoinverse`, where it has). With every weight
+/// 1 it is K's Moore-Penrose pseudo-inverse.
+fn weighted_pinv(k: &DMatrix<f64>, spec: &VehicleFile) -> Result<DMatrix<f64>, ModelError> {
+    // (nalgebra's SVD refuses an empty matrix: a vehicle without thrusters.)
+    if k.ncols() == 0 {
+        return Ok(DMatrix::zeros(0, 6));
+    }
+    let scale: Vec<f64> = spec
+        .thrusters
+        .iter()
+        .map(|t| t.weight.sqrt().recip())
+        .collect();
+    let mut scaled = k.clone();
+    for (j, s) in scale.iter().enumerate() {
+        scaled.column_mut(j).scale_mut(*s);
+    }
+    let mut pinv = scaled
+        .pseudo_inverse(1e-12)
+        .map_err(|e| file_err("thruster", e.to_string()))?;
+    for (i, s) in scale.iter().enumerate() {
+        pinv.row_mut(i).scale_mut(*s);
+    }
+    Ok(pinv)
+}
+
 fn thrusters(spec: &VehicleFile) -> Result<(Vec<Thruster>, DMatrix<f64>), ModelError> {
     let n = spec.thrusters.len();
     if n > MAX_THRUSTERS {
@@ -538,6 +583,12 @@ fn thrusters(spec: &VehicleFile) -> Result<(Vec<Thruster>, DMatrix<f64>), ModelE
             return Err(file_err(
                 key("time_constant"),
                 "expected a time constant >= 0 s",
+            ));
+        }
+        if !(t.weight > 0.0 && t.weight.is_finite()) {
+            return Err(file_err(
+                key("weight"),
+                format!("expected an allocation weight > 0, got {}", t.weight),
             ));
         }
         built.push(Thruster {

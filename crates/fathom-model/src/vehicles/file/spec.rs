@@ -188,6 +188,15 @@ pub struct ThrusterSpec {
     pub time_constant: f64,
     /// Thrust as a function of the command.
     pub thrust: ThrustCurve,
+    /// The allocation's weight of this thruster (> 0; MSS `allocPseudoinverse`'s `W`): of
+    /// the thrusts that give a wrench, the allocation takes the least `sum w_i T_i^2`, so a
+    /// heavier thruster works less. 1 by default.
+    #[serde(default = "default_weight")]
+    pub weight: f64,
+}
+
+fn default_weight() -> f64 {
+    1.0
 }
 
 /// A control surface: lift `1/2 rho A C_L_delta delta u_r |u_r|` along `lift` at `position`.
