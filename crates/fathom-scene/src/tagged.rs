@@ -69,7 +69,14 @@ impl Parts {
     /// `keys` as serde's derived tables do (so the nearest is suggested and the key's line
     /// found).
     pub fn finish<E: Error>(self, keys: &[&str]) -> Result<(), E> {
-        match self.0.keys().next() {
+        self.known(keys)
+    }
+
+    /// Every key of the table is one of `keys`, or it is refused as [`Parts::finish`]
+    /// refuses a key left over: checked before the keys are read, where a misspelt key
+    /// would otherwise read as a missing one (`kapa` as no `kappa`).
+    pub fn known<E: Error>(&self, keys: &[&str]) -> Result<(), E> {
+        match self.0.keys().find(|k| !keys.contains(&k.as_str())) {
             None => Ok(()),
             Some(k) => {
                 let list: Vec<String> = keys.iter().map(|k| format!("`{k}`")).collect();

@@ -22,6 +22,9 @@ pub struct ControllerSet {
     /// body wrench that the vehicle's thrust allocation turns into thruster commands.
     #[serde(default, deserialize_with = "crate::table::opt")]
     pub station: Option<StationSpec>,
+    /// The law this set follows the scene's waypoints with, in place of the reference's.
+    #[serde(default, deserialize_with = "crate::table::opt")]
+    pub guidance: Option<GuidanceSpec>,
 }
 
 /// Hold a position, level attitude and heading (dynamic positioning): per DOF
@@ -153,6 +156,9 @@ pub(super) fn controller_sets(s: &Scene) -> Check {
         if let Some(st) = &c.station {
             st.check(s, c, &format!("{base}.station"))?;
         }
+        if let Some(g) = &c.guidance {
+            guidance(s, c, g, &format!("{base}.guidance"))?;
+        }
         for (name, sched) in &c.schedule {
             sched.check(s, &format!("{base}.schedule.{name}"))?;
         }
@@ -161,6 +167,30 @@ pub(super) fn controller_sets(s: &Scene) -> Check {
         }
     }
     Ok(())
+}
+
+/// A set's own guidance law: for the scene's waypoints, with a steering controller to
+/// follow them, its gain in range.
+fn guidance(s: &Scene, set: &ControllerSet, g: &GuidanceSpec, path: &str) -> Check {
+    if !matches!(s.reference.steering, Some(Reference::Waypoints(_))) {
+        return Err((
+            path.to_owned(),
+            "a set's guidance law follows the scene's waypoints: give [reference.steering] \
+             kind = \"waypoints\""
+                .into(),
+        ));
+    }
+    if set
+        .steering
+        .as_ref()
+        .is_none_or(ControllerSpec::is_open_loop)
+    {
+        return Err((
+            path.to_owned(),
+            "a guidance law needs a closed-loop steering controller in the set to follow it".into(),
+        ));
+    }
+    g.law.check(path)
 }
 
 /// The controller of `plane` in the set at `base`: present where a linear plant in that

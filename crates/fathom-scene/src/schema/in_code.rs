@@ -141,6 +141,7 @@ impl ControllerSet {
             diving: None,
             schedule: BTreeMap::new(),
             station: None,
+            guidance: None,
         }
     }
 

@@ -233,42 +233,80 @@ enum LawName {
     Alos,
 }
 
-impl<'de> Deserialize<'de> for WaypointsReference {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let mut t = Parts::read(d)?;
+impl WaypointLaw {
+    /// `law` and its gain (`kappa`, `gamma_h`), taken out of a table being read.
+    fn take<E: serde::de::Error>(t: &mut Parts) -> Result<Self, E> {
         let name: LawName = t.take("law", || Some(LawName::Los))?;
         let (kappa, gamma_h): (Option<f64>, Option<f64>) = (t.opt("kappa")?, t.opt("gamma_h")?);
-        let law = match (name, kappa, gamma_h) {
+        Ok(match (name, kappa, gamma_h) {
             (LawName::Los, None, None) => WaypointLaw::Los,
             (LawName::Ilos, Some(kappa), None) => WaypointLaw::Ilos { kappa },
             (LawName::Alos, None, Some(gamma_h)) => WaypointLaw::Alos { gamma_h },
             (LawName::Ilos, None, _) => {
-                return Err(D::Error::custom(
+                return Err(E::custom(
                     "`law`: law = \"ilos\" needs its integral gain `kappa`",
                 ));
             }
             (LawName::Alos, _, None) => {
-                return Err(D::Error::custom(
+                return Err(E::custom(
                     "`law`: law = \"alos\" needs its adaptation gain `gamma_h`",
                 ));
             }
             (_, Some(_), _) => {
-                return Err(D::Error::custom("`kappa`: only law = \"ilos\" has `kappa`"));
+                return Err(E::custom("`kappa`: only law = \"ilos\" has `kappa`"));
             }
             (_, _, Some(_)) => {
-                return Err(D::Error::custom(
-                    "`gamma_h`: only law = \"alos\" has `gamma_h`",
-                ));
+                return Err(E::custom("`gamma_h`: only law = \"alos\" has `gamma_h`"));
             }
-        };
-        let spec = Self {
-            waypoints: t.take("waypoints", || None)?,
-            law,
-            lookahead: t.opt("lookahead")?,
-            acceptance: t.opt("acceptance")?,
-            prefilter_omega: t.opt("prefilter_omega")?,
-        };
-        t.finish(&[
+        })
+    }
+
+    /// The law's gain, by key, when it has one.
+    fn gain(self) -> Option<(&'static str, f64)> {
+        match self {
+            WaypointLaw::Los => None,
+            WaypointLaw::Ilos { kappa } => Some(("kappa", kappa)),
+            WaypointLaw::Alos { gamma_h } => Some(("gamma_h", gamma_h)),
+        }
+    }
+
+    /// The gain finite and >= 0; a failure names `path.<gain>`.
+    pub(super) fn check(self, path: &str) -> Check {
+        if let Some((k, v)) = self.gain()
+            && !(v.is_finite() && v >= 0.0)
+        {
+            return Err((
+                format!("{path}.{k}"),
+                format!("must be a finite number >= 0, got {v}"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// `[[controller]] guidance = { law, kappa | gamma_h }`: the law this controller set
+/// follows the scene's waypoints with, in place of `[reference.steering]`'s (the path,
+/// lookahead and acceptance stay the scene's), so one scene compares laws.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GuidanceSpec {
+    /// The law and its gain.
+    pub law: WaypointLaw,
+}
+
+impl<'de> Deserialize<'de> for GuidanceSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        const KEYS: &[&str] = &["law", "kappa", "gamma_h"];
+        let mut t = Parts::read(d)?;
+        t.known(KEYS)?;
+        let law = WaypointLaw::take(&mut t)?;
+        t.finish(KEYS)?;
+        Ok(Self { law })
+    }
+}
+
+impl<'de> Deserialize<'de> for WaypointsReference {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        const KEYS: &[&str] = &[
             "waypoints",
             "law",
             "kappa",
@@ -276,7 +314,18 @@ impl<'de> Deserialize<'de> for WaypointsReference {
             "lookahead",
             "acceptance",
             "prefilter_omega",
-        ])?;
+        ];
+        let mut t = Parts::read(d)?;
+        t.known(KEYS)?;
+        let law = WaypointLaw::take(&mut t)?;
+        let spec = Self {
+            waypoints: t.take("waypoints", || None)?,
+            law,
+            lookahead: t.opt("lookahead")?,
+            acceptance: t.opt("acceptance")?,
+            prefilter_omega: t.opt("prefilter_omega")?,
+        };
+        t.finish(KEYS)?;
         Ok(spec)
     }
 }
@@ -451,20 +500,7 @@ fn waypoints(path: &str, r: &WaypointsReference) -> Check {
             positive(&format!("{path}.{k}"), v, k)?;
         }
     }
-    let gain = match r.law {
-        WaypointLaw::Los => None,
-        WaypointLaw::Ilos { kappa } => Some(("kappa", kappa)),
-        WaypointLaw::Alos { gamma_h } => Some(("gamma_h", gamma_h)),
-    };
-    if let Some((k, v)) = gain
-        && !(v.is_finite() && v >= 0.0)
-    {
-        return Err((
-            format!("{path}.{k}"),
-            format!("must be a finite number >= 0, got {v}"),
-        ));
-    }
-    Ok(())
+    r.law.check(path)
 }
 
 fn reference(path: &str, r: &Reference) -> Check {

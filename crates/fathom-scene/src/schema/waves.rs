@@ -70,6 +70,7 @@ impl<'de> Deserialize<'de> for WavesSpec {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         use serde::de::Error;
         let mut t = crate::tagged::Parts::read(d)?;
+        t.known(KEYS)?;
         let name: String = t.take("spectrum", || Some("jonswap".to_owned()))?;
         let gamma: Option<f64> = t.opt("gamma")?;
         let spectrum = match (name.as_str(), gamma) {

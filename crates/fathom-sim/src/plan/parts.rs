@@ -262,9 +262,11 @@ impl WorldPlan {
 }
 
 /// The reference source of `plane`: the lookahead's default twice the hull length; an
-/// MSS law made on the path at the control period `period` (s).
+/// MSS law made on the path at the control period `period` (s); a set's own `law` in place
+/// of the reference's.
 fn reference_source(
     reference: Option<&Reference>,
+    law: Option<WaypointLaw>,
     hull_length: f64,
     period: f64,
 ) -> Result<ReferenceSource, SimError> {
@@ -281,7 +283,7 @@ fn reference_source(
                 "reference.steering.waypoints"
             };
             let err = |e: fathom_control::guidance::GuidanceError| scene_err(key, e.to_string());
-            let law = match r.law {
+            let law = match law.unwrap_or(r.law) {
                 WaypointLaw::Los => PathLaw::Los,
                 WaypointLaw::Ilos { kappa } => PathLaw::Mss(MssLaw::Ilos(
                     IlosPsi::new(path, lookahead, kappa, period, acceptance).map_err(err)?,
@@ -336,7 +338,12 @@ pub(super) fn set_plan(
                     .rate_deg
                     .map_or(f64::INFINITY, f64::to_radians),
             },
-            reference: reference_source(reference, hull_length, period)?,
+            reference: reference_source(
+                reference,
+                set.guidance.map(|g| g.law),
+                hull_length,
+                period,
+            )?,
             omega: reference
                 .and_then(Reference::prefilter_omega)
                 .unwrap_or(default_omega),

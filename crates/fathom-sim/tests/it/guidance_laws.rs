@@ -87,3 +87,24 @@ fn a_switching_radius_beyond_the_shortest_leg_is_refused_at_its_key() {
         Ok(_) => panic!("a 10 m leg under a 15 m switching radius"),
     }
 }
+
+/// A controller set chooses its own law (`[[controller]] guidance`): in the shipped survey
+/// across a 0.3 m/s current, the three sets differ only in their law, and the integral and
+/// adaptive LOS keep the REMUS 100 closer to its legs than the lookahead LOS.
+#[test]
+fn each_set_follows_the_path_by_its_own_law() {
+    let scene = crate::scene_file("scenes/missions/remus100_survey_laws.toml");
+    let (outcome, _) = run(&scene);
+    assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
+    let rms = |name: &str| {
+        outcome
+            .metrics
+            .iter()
+            .find(|m| m.controller == name)
+            .and_then(|m| m.cross_track)
+            .expect("cross-track metrics")
+            .rms
+    };
+    let (los, ilos, alos) = (rms("los"), rms("ilos"), rms("alos"));
+    assert!(ilos < 0.9 * los && alos < 0.9 * los, "{los} {ilos} {alos}");
+}
