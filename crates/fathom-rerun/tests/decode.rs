@@ -79,6 +79,7 @@ fn world_scene() -> fathom_scene::Scene {
             lookahead: None,
             acceptance: None,
             prefilter_omega: None,
+            observer_k_f: None,
         },
     ));
     scene.reference.diving = Some(fathom_scene::Reference::Constant(

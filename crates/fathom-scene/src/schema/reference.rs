@@ -204,6 +204,10 @@ pub struct WaypointsReference {
     pub acceptance: Option<f64>,
     /// Bandwidth of the prefilter (rad/s).
     pub prefilter_omega: Option<f64>,
+    /// MSS's LOS observer (`LOSobserver.m`) of gain `K_f` (1/s) in place of the
+    /// prefilter: the desired heading and yaw rate from the law's command, as MSS's
+    /// `SIMremus100.m` filters its ALOS command.
+    pub observer_k_f: Option<f64>,
 }
 
 /// How a waypoint path is followed (`law`, with that law's gain).
@@ -314,9 +318,16 @@ impl<'de> Deserialize<'de> for WaypointsReference {
             "lookahead",
             "acceptance",
             "prefilter_omega",
+            "observer_k_f",
         ];
         let mut t = Parts::read(d)?;
         t.known(KEYS)?;
+        if t.0.contains_key("prefilter_omega") && t.0.contains_key("observer_k_f") {
+            return Err(D::Error::custom(
+                "`observer_k_f`: the LOS observer replaces the prefilter: give \
+                 `prefilter_omega` or `observer_k_f`, not both",
+            ));
+        }
         let law = WaypointLaw::take(&mut t)?;
         let spec = Self {
             waypoints: t.take("waypoints", || None)?,
@@ -324,6 +335,7 @@ impl<'de> Deserialize<'de> for WaypointsReference {
             lookahead: t.opt("lookahead")?,
             acceptance: t.opt("acceptance")?,
             prefilter_omega: t.opt("prefilter_omega")?,
+            observer_k_f: t.opt("observer_k_f")?,
         };
         t.finish(KEYS)?;
         Ok(spec)
@@ -495,7 +507,11 @@ fn waypoints(path: &str, r: &WaypointsReference) -> Check {
             format!("waypoints {} and {} are the same point", i + 1, i + 2),
         ));
     }
-    for (k, v) in [("lookahead", r.lookahead), ("acceptance", r.acceptance)] {
+    for (k, v) in [
+        ("lookahead", r.lookahead),
+        ("acceptance", r.acceptance),
+        ("observer_k_f", r.observer_k_f),
+    ] {
         if let Some(v) = v {
             positive(&format!("{path}.{k}"), v, k)?;
         }

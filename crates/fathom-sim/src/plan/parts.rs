@@ -221,6 +221,8 @@ pub struct PlanePlan {
     pub reference: ReferenceSource,
     /// The prefilter's bandwidth (rad/s).
     pub omega: f64,
+    /// MSS's LOS observer of this gain `K_f` (1/s) in place of the prefilter.
+    pub observer_k_f: Option<f64>,
     /// Each change of the reference starts a metrics segment (piecewise constant).
     pub stepwise: bool,
     /// The prefilter starts at the reference's value at t = 0 (else at the vehicle's).
@@ -347,6 +349,10 @@ pub(super) fn set_plan(
             omega: reference
                 .and_then(Reference::prefilter_omega)
                 .unwrap_or(default_omega),
+            observer_k_f: match reference {
+                Some(Reference::Waypoints(r)) => r.observer_k_f,
+                _ => None,
+            },
             stepwise: reference.is_none_or(Reference::is_stepwise),
             start_at_reference: prefilter.start == PrefilterStart::Reference,
             sway: prefilter.sway,

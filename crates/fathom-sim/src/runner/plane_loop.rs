@@ -54,10 +54,19 @@ impl Guidance {
     }
 }
 
-/// The fourth-order reference prefilter of the plane.
+/// What turns the plane's raw reference into `x_d`: the fourth-order prefilter, or on a
+/// waypoint path MSS's LOS observer.
 enum Prefilter {
     Steering(SteeringPrefilter),
     Diving(DivingPrefilter),
+    /// `LOSobserver.m` on the heading command: `x_d = [0, r_d, psi_d]`, stepped at the
+    /// control period (MSS's `SIMremus100.m` ALOS loop); `command` the latest.
+    Observer {
+        k_f: f64,
+        psi_d: f64,
+        r_d: f64,
+        command: f64,
+    },
 }
 
 impl Prefilter {
@@ -65,12 +74,37 @@ impl Prefilter {
         match self {
             Prefilter::Steering(p) => p.reference(),
             Prefilter::Diving(p) => p.reference(),
+            &Prefilter::Observer {
+                k_f,
+                psi_d,
+                r_d,
+                command,
+            } => {
+                // The observer's own rate equation gives r_d_dot.
+                let w_n = k_f + k_f.sqrt();
+                let r_d_dot =
+                    w_n.powi(2) * fathom_control::angle::ssa(command - psi_d) - 2.0 * w_n * r_d;
+                (
+                    Vector3::new(0.0, r_d, psi_d),
+                    Vector3::new(0.0, r_d_dot, r_d),
+                )
+            }
         }
     }
     fn step(&mut self, r: f64, dt: f64) {
         match self {
             Prefilter::Steering(p) => p.step(r, dt),
             Prefilter::Diving(p) => p.step(r, dt),
+            Prefilter::Observer {
+                k_f,
+                psi_d,
+                r_d,
+                command,
+            } => {
+                let obs = fathom_control::guidance::LosObserver { k_f: *k_f, h: dt };
+                (*psi_d, *r_d) = obs.step(*psi_d, *r_d, r);
+                *command = r;
+            }
         }
     }
 }
@@ -124,11 +158,17 @@ impl PlaneLoop {
             _ => x0[2],
         };
         let omega = planned.omega;
-        let prefilter = match plane {
-            Plane::Steering => Prefilter::Steering(
+        let prefilter = match (plane, planned.observer_k_f) {
+            (Plane::Steering, Some(k_f)) => Prefilter::Observer {
+                k_f,
+                psi_d: y0,
+                r_d: 0.0,
+                command: y0,
+            },
+            (Plane::Steering, None) => Prefilter::Steering(
                 SteeringPrefilter::new(omega, y0, plan.nominal[plane]).with_sway(planned.sway),
             ),
-            Plane::Diving => Prefilter::Diving(DivingPrefilter::new(omega, y0, plan.speed)),
+            (Plane::Diving, _) => Prefilter::Diving(DivingPrefilter::new(omega, y0, plan.speed)),
         };
         let limits = planned.limits;
         Ok(Self {

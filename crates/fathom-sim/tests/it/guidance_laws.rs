@@ -25,6 +25,7 @@ fn leg(law: WaypointLaw) -> Scene {
         lookahead: Some(15.0),
         acceptance: Some(15.0),
         prefilter_omega: Some(0.5),
+        observer_k_f: None,
     });
     let depth = Reference::Constant(ConstantReference {
         value: Given::Si(15.0),
@@ -107,4 +108,42 @@ fn each_set_follows_the_path_by_its_own_law() {
     };
     let (los, ilos, alos) = (rms("los"), rms("ilos"), rms("alos"));
     assert!(ilos < 0.9 * los && alos < 0.9 * los, "{los} {ilos} {alos}");
+}
+
+/// With `observer_k_f` the heading reference is MSS's LOS observer on the law's command:
+/// logged at every control instant, each `[r_d, psi_d]` is `LOSobserver.m`'s step from the
+/// previous one and the previous command, bit for bit, and the vehicle still ends on the
+/// leg.
+#[test]
+fn the_los_observer_filters_the_laws_command_as_mss_does() {
+    let mut scene = leg(WaypointLaw::Alos { gamma_h: 0.002 });
+    if let Some(Reference::Waypoints(r)) = scene.reference.steering.as_mut() {
+        r.prefilter_omega = None;
+        r.observer_k_f = Some(0.5);
+    }
+    scene.output.log_rate = 20.0;
+    let (outcome, mem) = run(&scene);
+    assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
+    let obs = fathom_control::guidance::LosObserver { k_f: 0.5, h: 0.05 };
+    let steering: Vec<_> = mem.samples.iter().filter_map(|(_, s)| s.steering).collect();
+    assert!(steering.len() > 9000);
+    for w in steering.windows(2) {
+        let (psi_d, r_d) = obs.step(w[0].x_d[2], w[0].x_d[1], w[0].y_ref);
+        assert_eq!(
+            (psi_d.to_bits(), r_d.to_bits()),
+            (w[1].x_d[2].to_bits(), w[1].x_d[1].to_bits())
+        );
+    }
+    let last = mem
+        .samples
+        .last()
+        .expect("samples")
+        .1
+        .vehicle
+        .expect("pose");
+    assert!(
+        last.eta[1].abs() < 1.0,
+        "east offset {} m at the end",
+        last.eta[1]
+    );
 }
