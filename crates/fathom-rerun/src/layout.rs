@@ -263,6 +263,20 @@ fn sensor_styles(rec: &RecordingStream, info: &RunInfo, i: usize) -> Result<(), 
     Ok(())
 }
 
+/// A tab `name` with one time-series view per quantity `q` of `plots/<name>/<q>`, titled
+/// `<title> <q>`.
+fn quantity_grid(name: &str, title: &str, quantities: &[&str]) -> ContainerLike {
+    let views: Vec<ContainerLike> = quantities
+        .iter()
+        .map(|q| {
+            TimeSeriesView::new(format!("{title} {q}"))
+                .with_origin(format!("plots/{name}/{q}"))
+                .into()
+        })
+        .collect();
+    Grid::new(views).with_name(name).into()
+}
+
 /// The default layout: the 3D world beside one tab per plane, each a grid with one
 /// time-series view per quantity holding every controller (so they compare at a glance),
 /// on the `sim_time` timeline.
@@ -294,26 +308,12 @@ fn blueprint(rec: &RecordingStream, info: &RunInfo) -> Result<(), RecordError> {
         tabs.push(Grid::new(views).with_name("sensors").into());
     }
     if info.allocation {
-        let views: Vec<ContainerLike> = crate::station::QUANTITIES
-            .iter()
-            .map(|(q, _)| {
-                TimeSeriesView::new(format!("station {q}"))
-                    .with_origin(format!("plots/station/{q}"))
-                    .into()
-            })
-            .collect();
-        tabs.insert(0, Grid::new(views).with_name("station").into());
+        let quantities = crate::station::QUANTITIES.map(|(q, _)| q);
+        tabs.insert(0, quantity_grid("station", "station", &quantities));
     }
     if info.sea.is_some() {
-        let views: Vec<ContainerLike> = crate::sea::QUANTITIES
-            .iter()
-            .map(|(q, _)| {
-                TimeSeriesView::new(format!("wave {q}"))
-                    .with_origin(format!("plots/waves/{q}"))
-                    .into()
-            })
-            .collect();
-        tabs.push(Grid::new(views).with_name("waves").into());
+        let quantities = crate::sea::QUANTITIES.map(|(q, _)| q);
+        tabs.push(quantity_grid("waves", "wave", &quantities));
     }
     let plots: ContainerLike = Tabs::new(tabs).into();
     let root: ContainerLike = if info.linear {

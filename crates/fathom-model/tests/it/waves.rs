@@ -120,19 +120,22 @@ fn every_directional_sea_equals_mss() {
     assert_eq!(cases, 3);
 }
 
+/// A xorshift64* stream of uniform numbers in [0, 1) from `state`: any seeded source will do.
+fn uniform(mut state: u64) -> impl FnMut() -> f64 {
+    move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 /// A sea drawn from a JONSWAP spectrum (Hs 2 m) is that sea: the significant wave height
 /// estimated from 3 h of its elevation, 4 sigma, is within 5 % of the spectrum's.
 #[test]
 fn the_elevation_of_a_drawn_sea_has_the_spectrums_significant_height() {
     use fathom_model::waves::{Sea, SeaSpectrum, directional};
-    // A xorshift64* stream of uniform numbers in [0, 1): any seeded source will do.
-    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
-    let mut uniform = move || {
-        state ^= state >> 12;
-        state ^= state << 25;
-        state ^= state >> 27;
-        (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut uniform = uniform(0x9E37_79B9_7F4A_7C15);
     let hs = 2.0;
     let drawn = directional(
         SeaSpectrum::Jonswap { gamma: Some(3.3) },
@@ -268,18 +271,12 @@ fn every_wave_force_rao_equals_mss() {
 /// against MSS's table pipeline ([`RaoLoads`], the table interpolated) on the same sea, for
 /// a REMUS 100 spheroid at rest at 3 m heading 20 deg into a JONSWAP sea over 8 directions:
 /// the two agree to the table's interpolation error (within 0.5 % of each load's largest
-/// over 200 s; measured 0.005 % in heave to 0.21 % in roll), and 2 m deeper every load is
+/// over 200 s; measured 0.007 % in heave to 0.37 % in sway), and 2 m deeper every load is
 /// smaller.
 #[test]
 fn a_scenes_spheroid_loads_are_mss_tables_without_the_interpolation() {
     use fathom_model::waves::{RaoLoads, Sea, SeaSpectrum, Spheroid, WaveLoadModel, directional};
-    let mut state: u64 = 0x2545_F491_4F6C_DD1D;
-    let mut uniform = move || {
-        state ^= state >> 12;
-        state ^= state << 25;
-        state ^= state >> 27;
-        (state.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut uniform = uniform(0x2545_F491_4F6C_DD1D);
     let drawn = directional(
         SeaSpectrum::Jonswap { gamma: Some(3.3) },
         1.5,
