@@ -19,7 +19,8 @@ mod partial;
 /// Run a scene many times: every controller set x uncertainty level x seed, in parallel.
 ///
 /// Each run is the scene with one controller set and a random parametric uncertainty of the
-/// given size drawn from its seed (docs/NONLINEAR.md). Writes DIR/results.csv (one row per
+/// given size drawn from its seed (docs/NONLINEAR.md); the seed also draws a Gauss-Markov
+/// current and the sea of `[environment.waves]`, so each seed is another sea. Writes DIR/results.csv (one row per
 /// run, every metric), DIR/summary.csv (median and 95th percentile per controller and
 /// level) and DIR/plots/<metric>.svg (box plots). The output is the same at any thread
 /// count; `--shard I/N` runs every N-th run from I (0-based) and writes
@@ -29,6 +30,7 @@ mod partial;
     fathom sweep scenes/missions/paper_full_vehicle.toml --seeds 20 --uncertainty 0,20,40\n  \
     fathom sweep scenes/missions/paper_full_vehicle.toml --seeds 100 --uncertainty 0,20,40 --controllers ude-smc,smc,pid --threads 2\n  \
     fathom sweep SCENE --seeds 1000 --uncertainty 20 --shard 3/8 -o out/sweep   (one of 8 machines)\n  \
+    fathom sweep scenes/missions/remus100_waves_depth.toml --seeds 20 --uncertainty 0   (20 seas)\n  \
     fathom merge -o out/sweep out/sweep/results.shard-*-of-8.csv")]
 pub struct SweepArgs {
     /// The scene file.

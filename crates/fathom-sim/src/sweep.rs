@@ -3,7 +3,8 @@
 //!
 //! Every run is the scene with one controller set, the parametric uncertainty
 //! `{ percent, pattern = "random", seed }` (the scene's `mass`, `inertia`, `bg` switches
-//! kept), and the seed also given to a Gauss-Markov current, if the scene has one. Runs are
+//! kept), and the seed also given to a Gauss-Markov current and to the sea
+//! (`[environment.waves]`, each seed another sea), if the scene has them. Runs are
 //! numbered in the order uncertainty level, controller, seed; a shard `i/N` takes the runs
 //! whose index is `i` modulo `N`, so shards are disjoint and [`merge`] puts them back in
 //! order. Each run is single-threaded and deterministic and the rows are collected by index,
