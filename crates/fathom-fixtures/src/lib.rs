@@ -146,6 +146,7 @@ pub fn nps_two_sets(duration: f64) -> Scene {
         times: vec![0.0],
         values: Given::Deg(vec![10.0]),
         prefilter_omega: None,
+        ref_model: None,
     });
     let mut scene = Scene::new("two-sets", vehicle, plant, SimulationSpec::new(duration))
         .with_reference(Plane::Steering, heading)

@@ -86,6 +86,7 @@ fn world_scene() -> fathom_scene::Scene {
         fathom_scene::ConstantReference {
             value: fathom_scene::Given::Si(10.0),
             prefilter_omega: None,
+            ref_model: None,
         },
     ));
     scene.world = Some(fathom_fixtures::world(WORLD));

@@ -23,8 +23,8 @@ pub struct RefModel {
 }
 
 impl RefModel {
-    /// `(x_d, v_d, a_d)` at the next sample towards `x_ref`.
-    pub fn step(&self, (x_d, v_d, a_d): (f64, f64, f64), x_ref: f64) -> (f64, f64, f64) {
+    /// `x_d'''` at `(x_d, v_d, a_d)` towards `x_ref`.
+    pub fn jerk(&self, (x_d, v_d, a_d): (f64, f64, f64), x_ref: f64) -> f64 {
         let e = if self.angle {
             ssa(x_d - x_ref)
         } else {
@@ -32,7 +32,12 @@ impl RefModel {
         };
         let (w, z2) = (self.w, 2.0 * self.zeta + 1.0);
         // Octave's scalar `^` is C `pow`, so `powf` (not `powi`) agrees to the bit.
-        let jerk = -w.powf(3.0) * e - z2 * w.powf(2.0) * v_d - z2 * w * a_d;
+        -w.powf(3.0) * e - z2 * w.powf(2.0) * v_d - z2 * w * a_d
+    }
+
+    /// `(x_d, v_d, a_d)` at the next sample towards `x_ref`.
+    pub fn step(&self, (x_d, v_d, a_d): (f64, f64, f64), x_ref: f64) -> (f64, f64, f64) {
+        let jerk = self.jerk((x_d, v_d, a_d), x_ref);
         let x = x_d + self.h * v_d;
         let mut v = v_d + self.h * a_d;
         let mut a = a_d + self.h * jerk;

@@ -128,6 +128,7 @@ impl Reference {
             times,
             values: Given::Si(values),
             prefilter_omega: None,
+            ref_model: None,
         })
     }
 }

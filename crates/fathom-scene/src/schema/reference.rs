@@ -86,18 +86,65 @@ pub struct ConstantReference {
     pub value: Given<f64>,
     /// Bandwidth of the prefilter (rad/s).
     pub prefilter_omega: Option<f64>,
+    /// MSS's reference model in place of the prefilter.
+    pub ref_model: Option<RefModelSpec>,
+}
+
+/// `ref_model = { v_max, zeta, w }`: MSS's third-order reference model (`refModel.m`)
+/// towards the set point, in place of the prefilter, as MSS's `SIMremus100.m` shapes its
+/// heading and depth commands.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RefModelSpec {
+    /// The rate limit: rad/s for a heading (`v_max_deg` is not offered), m/s for a depth.
+    pub v_max: f64,
+    /// Relative damping.
+    #[serde(default = "one")]
+    pub zeta: f64,
+    /// Natural frequency (rad/s).
+    pub w: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl RefModelSpec {
+    fn check(&self, path: &str) -> Check {
+        positive(&format!("{path}.v_max"), self.v_max, "the rate limit")?;
+        positive(&format!("{path}.zeta"), self.zeta, "the relative damping")?;
+        positive(
+            &format!("{path}.w"),
+            self.w,
+            "the natural frequency (rad/s)",
+        )
+    }
+}
+
+/// The prefilter's bandwidth or the reference model, at most one.
+fn filter<E: Error>(t: &mut Parts) -> Result<(Option<f64>, Option<RefModelSpec>), E> {
+    let (omega, model) = (t.opt("prefilter_omega")?, t.opt("ref_model")?);
+    if omega.is_some() && model.is_some() {
+        return Err(E::custom(
+            "`ref_model`: the reference model replaces the prefilter: give `prefilter_omega` \
+             or `ref_model`, not both",
+        ));
+    }
+    Ok((omega, model))
 }
 
 impl<'de> Deserialize<'de> for ConstantReference {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let mut t = Parts::read(d)?;
+        let (prefilter_omega, ref_model) = filter(&mut t)?;
         let spec = Self {
             value: t.given("value", "value_deg")?.ok_or_else(|| {
                 D::Error::custom("`kind`: a constant reference needs `value` or `value_deg`")
             })?,
-            prefilter_omega: t.opt("prefilter_omega")?,
+            prefilter_omega,
+            ref_model,
         };
-        t.finish(&["value", "value_deg", "prefilter_omega"])?;
+        t.finish(&["value", "value_deg", "prefilter_omega", "ref_model"])?;
         Ok(spec)
     }
 }
@@ -111,17 +158,27 @@ pub struct TableReference {
     pub values: Given<Vec<f64>>,
     /// Bandwidth of the prefilter (rad/s).
     pub prefilter_omega: Option<f64>,
+    /// MSS's reference model in place of the prefilter.
+    pub ref_model: Option<RefModelSpec>,
 }
 
 impl<'de> Deserialize<'de> for TableReference {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let mut t = Parts::read(d)?;
+        let (prefilter_omega, ref_model) = filter(&mut t)?;
         let spec = Self {
             times: t.take("times", || None)?,
             values: take_values(&mut t, "a table reference needs")?,
-            prefilter_omega: t.opt("prefilter_omega")?,
+            prefilter_omega,
+            ref_model,
         };
-        t.finish(&["times", "values", "values_deg", "prefilter_omega"])?;
+        t.finish(&[
+            "times",
+            "values",
+            "values_deg",
+            "prefilter_omega",
+            "ref_model",
+        ])?;
         Ok(spec)
     }
 }
@@ -378,6 +435,15 @@ impl Reference {
         }
     }
 
+    /// MSS's reference model in place of the prefilter, where the reference gives one.
+    pub fn ref_model(&self) -> Option<RefModelSpec> {
+        match self {
+            Reference::Constant(r) => r.ref_model,
+            Reference::Steps(r) | Reference::Piecewise(r) => r.ref_model,
+            _ => None,
+        }
+    }
+
     /// `true` for a piecewise-constant reference (each change starts a metrics segment).
     pub fn is_stepwise(&self) -> bool {
         matches!(self, Reference::Constant(_) | Reference::Steps(_))
@@ -520,6 +586,9 @@ fn waypoints(path: &str, r: &WaypointsReference) -> Check {
 }
 
 fn reference(path: &str, r: &Reference) -> Check {
+    if let Some(m) = r.ref_model() {
+        m.check(&format!("{path}.ref_model"))?;
+    }
     if let Some(w) = r.prefilter_omega() {
         positive(
             &format!("{path}.prefilter_omega"),
@@ -546,6 +615,7 @@ mod tests {
             times: vec![10.0, 20.0, 40.0],
             values: Given::Si(vec![5.0, 15.0, 15.0]),
             prefilter_omega: None,
+            ref_model: None,
         });
         for (t, want) in [
             (0.0, 5.0),

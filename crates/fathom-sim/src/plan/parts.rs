@@ -223,6 +223,8 @@ pub struct PlanePlan {
     pub omega: f64,
     /// MSS's LOS observer of this gain `K_f` (1/s) in place of the prefilter.
     pub observer_k_f: Option<f64>,
+    /// MSS's reference model in place of the prefilter.
+    pub ref_model: Option<fathom_scene::RefModelSpec>,
     /// Each change of the reference starts a metrics segment (piecewise constant).
     pub stepwise: bool,
     /// The prefilter starts at the reference's value at t = 0 (else at the vehicle's).
@@ -353,6 +355,7 @@ pub(super) fn set_plan(
                 Some(Reference::Waypoints(r)) => r.observer_k_f,
                 _ => None,
             },
+            ref_model: reference.and_then(Reference::ref_model),
             stepwise: reference.is_none_or(Reference::is_stepwise),
             start_at_reference: prefilter.start == PrefilterStart::Reference,
             sway: prefilter.sway,

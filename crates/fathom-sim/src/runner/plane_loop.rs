@@ -67,6 +67,16 @@ enum Prefilter {
         r_d: f64,
         command: f64,
     },
+    /// `refModel.m` towards the set point: `(x_d, v_d, a_d)` of the heading (rad) or the
+    /// depth (m), stepped at the control period, as MSS's `SIMremus100.m` shapes its
+    /// commands; the diving `x_d` from the depth's derivatives at the speed `u0`, as
+    /// [`DivingPrefilter`] makes it; `set_point` the latest.
+    RefModel {
+        model: fathom_control::guidance::RefModel,
+        state: (f64, f64, f64),
+        set_point: f64,
+        diving_u0: Option<f64>,
+    },
 }
 
 impl Prefilter {
@@ -89,6 +99,21 @@ impl Prefilter {
                     Vector3::new(0.0, r_d_dot, r_d),
                 )
             }
+            Prefilter::RefModel {
+                model,
+                state: (x, v, a),
+                set_point,
+                diving_u0,
+            } => {
+                let jerk = model.jerk((*x, *v, *a), *set_point);
+                match diving_u0 {
+                    None => (Vector3::new(0.0, *v, *x), Vector3::new(0.0, *a, *v)),
+                    Some(u0) => (
+                        Vector3::new(-a / u0, -v / u0, *x),
+                        Vector3::new(-jerk / u0, -a / u0, *v),
+                    ),
+                }
+            }
         }
     }
     fn step(&mut self, r: f64, dt: f64) {
@@ -104,6 +129,16 @@ impl Prefilter {
                 let obs = fathom_control::guidance::LosObserver { k_f: *k_f, h: dt };
                 (*psi_d, *r_d) = obs.step(*psi_d, *r_d, r);
                 *command = r;
+            }
+            Prefilter::RefModel {
+                model,
+                state,
+                set_point,
+                ..
+            } => {
+                model.h = dt;
+                *state = model.step(*state, r);
+                *set_point = r;
             }
         }
     }
@@ -158,17 +193,31 @@ impl PlaneLoop {
             _ => x0[2],
         };
         let omega = planned.omega;
-        let prefilter = match (plane, planned.observer_k_f) {
-            (Plane::Steering, Some(k_f)) => Prefilter::Observer {
+        let prefilter = match (plane, planned.observer_k_f, planned.ref_model) {
+            (_, _, Some(m)) => Prefilter::RefModel {
+                model: fathom_control::guidance::RefModel {
+                    v_max: m.v_max,
+                    zeta: m.zeta,
+                    w: m.w,
+                    h: period,
+                    angle: plane == Plane::Steering,
+                },
+                state: (y0, 0.0, 0.0),
+                set_point: y0,
+                diving_u0: (plane == Plane::Diving).then_some(plan.speed),
+            },
+            (Plane::Steering, Some(k_f), None) => Prefilter::Observer {
                 k_f,
                 psi_d: y0,
                 r_d: 0.0,
                 command: y0,
             },
-            (Plane::Steering, None) => Prefilter::Steering(
+            (Plane::Steering, None, None) => Prefilter::Steering(
                 SteeringPrefilter::new(omega, y0, plan.nominal[plane]).with_sway(planned.sway),
             ),
-            (Plane::Diving, _) => Prefilter::Diving(DivingPrefilter::new(omega, y0, plan.speed)),
+            (Plane::Diving, _, None) => {
+                Prefilter::Diving(DivingPrefilter::new(omega, y0, plan.speed))
+            }
         };
         let limits = planned.limits;
         Ok(Self {

@@ -30,6 +30,7 @@ fn leg(law: WaypointLaw) -> Scene {
     let depth = Reference::Constant(ConstantReference {
         value: Given::Si(15.0),
         prefilter_omega: None,
+        ref_model: None,
     });
     let mut scene = Scene::new("leg", vehicle, plant, sim)
         .with_reference(Plane::Steering, path)
@@ -146,4 +147,69 @@ fn the_los_observer_filters_the_laws_command_as_mss_does() {
         "east offset {} m at the end",
         last.eta[1]
     );
+}
+
+/// With `ref_model` a step reference is shaped by MSS's reference model instead of the
+/// prefilter (heading and depth, as MSS's `SIMremus100.m` shapes its commands): logged at
+/// every control instant, each plane's `x_d` is `refModel.m`'s recursion on the raw
+/// reference from the vehicle's initial output, bit for bit; the yaw rate never exceeds
+/// the rate limit, and both planes reach their set points.
+#[test]
+fn the_reference_model_shapes_step_references_as_mss_does() {
+    use fathom_control::guidance::RefModel;
+    let text =
+        std::fs::read_to_string(crate::repo().join("scenes/missions/remus100_heading_depth.toml"))
+            .expect("scene")
+            .replace(
+                "values_deg = [0.0, 45.0]\nprefilter_omega = 0.4",
+                "values_deg = [0.0, 45.0]\nref_model = { v_max = 0.05, w = 0.3 }",
+            )
+            .replace(
+                "values = [5.0, 15.0]\nprefilter_omega = 0.2",
+                "values = [5.0, 15.0]\nref_model = { v_max = 0.3, zeta = 1.0, w = 0.2 }",
+            );
+    let mut scene = crate::scene_text(&text);
+    scene.controllers.truncate(1);
+    scene.output.log_rate = 20.0;
+    let (outcome, mem) = run(&scene);
+    assert!(outcome.failures.is_empty(), "{:?}", outcome.failures);
+    let h = 0.05;
+    let models = [
+        RefModel {
+            v_max: 0.05,
+            zeta: 1.0,
+            w: 0.3,
+            h,
+            angle: true,
+        },
+        RefModel {
+            v_max: 0.3,
+            zeta: 1.0,
+            w: 0.2,
+            h,
+            angle: false,
+        },
+    ];
+    for (plane, model) in fathom_model::Plane::ALL.into_iter().zip(models) {
+        let samples: Vec<_> = mem
+            .samples
+            .iter()
+            .filter_map(|(_, s)| s.plane(plane))
+            .collect();
+        assert!(samples.len() > 2000, "{plane}: {}", samples.len());
+        let mut state = (samples[0].x_d[2], 0.0, 0.0);
+        for w in samples.windows(2) {
+            state = model.step(state, w[0].y_ref);
+            assert_eq!(w[1].x_d[2].to_bits(), state.0.to_bits(), "{plane}");
+        }
+        let last = samples.last().expect("samples");
+        assert!((last.x[2] - last.y_ref).abs() < 0.05, "{plane}: {last:?}");
+    }
+    let max_r_d = mem
+        .samples
+        .iter()
+        .filter_map(|(_, s)| s.steering)
+        .map(|s| s.x_d[1].abs())
+        .fold(0.0, f64::max);
+    assert!(max_r_d <= 0.05, "r_d {max_r_d} rad/s beyond the limit");
 }
