@@ -217,13 +217,21 @@ impl RerunRecorder {
     fn hand_over(&mut self) -> Result<(), RecordError> {
         let worker = self.worker.as_ref().ok_or_else(finished)?;
         for run in &mut self.runs {
+            // Every buffer by name, so a new one cannot be left out.
             let RunRows {
+                name: _,
                 planes,
                 pose,
                 ranges,
-                ..
+                waves,
+                allocation,
+                touching: _,
             } = run;
-            for rows in planes.iter_mut().chain([pose, ranges]).flatten() {
+            for rows in planes
+                .iter_mut()
+                .chain([pose, ranges, waves, allocation])
+                .flatten()
+            {
                 rows.hand_over(worker)?;
             }
         }
@@ -578,6 +586,58 @@ mod tests {
             late.is_empty(),
             "static chunks after the first series: {late:?}"
         );
+    }
+
+    /// The samples of a shipped scene's first `secs` seconds.
+    fn scene_samples(rel: &str, secs: f64) -> fathom_sim::MemoryRecorder {
+        let path = format!("{}/../../{rel}", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).expect("scene");
+        let mut scene = fathom_scene::SceneSource::new(&path, text)
+            .parse_with_files(|p| std::fs::read_to_string(p))
+            .expect("scene");
+        scene.simulation.duration = secs;
+        let sc = fathom_sim::Plan::resolve(&scene).expect("plan");
+        let mut mem = fathom_sim::MemoryRecorder::default();
+        let stop = std::sync::atomic::AtomicBool::new(false);
+        fathom_sim::run(&sc, &mut [&mut mem], &stop, &mut |_, _| {}).expect("run");
+        mem
+    }
+
+    /// Every stream's last rows reach the file, the waves' and the allocation's too: a run
+    /// shorter than one batch has all its rows in the tail that `finish` hands over.
+    #[test]
+    fn the_wave_and_allocation_series_keep_their_last_rows() {
+        use fathom_sim::Recorder;
+        for (scene, entity, secs) in [
+            (
+                "scenes/missions/remus100_waves_depth.toml",
+                "/plots/waves/elevation/pid",
+                5.0,
+            ),
+            (
+                "scenes/missions/bluerov2_station_current.toml",
+                "/plots/station/force/dp",
+                5.0,
+            ),
+        ] {
+            let mem = scene_samples(scene, secs);
+            let (mut rec, storage) = super::RerunRecorder::memory().expect("sink");
+            rec.begin(mem.info.as_ref().expect("info")).expect("begin");
+            for (r, s) in &mem.samples {
+                rec.record(r, s).expect("record");
+            }
+            rec.finish().expect("finish");
+            drop(rec);
+            let rows = rows_by_entity(&storage.drain_as_bytes().expect("bytes"));
+            let n = rows.get(entity).copied().unwrap_or(0);
+            assert!(n >= 2, "{scene}: {entity} has {n} rows: {rows:?}");
+            if entity.contains("waves") {
+                assert!(
+                    rows.get("/world/sea").copied().unwrap_or(0) >= 5,
+                    "{rows:?}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -61,21 +61,44 @@ impl WaveStream {
 }
 
 impl Surface {
-    /// The elevation over the square around `(x, y)` at `t`, as a mesh (NED: z = -eta),
-    /// shaded from deep blue (troughs) to pale (crests) over +-2 m.
+    /// The elevation over the square around `(x, y)` at `t`, as a lit mesh (NED: z = -eta,
+    /// with its normals), coloured from deep blue (troughs) to pale (crests) over +-2 m.
     fn log(&self, rec: &RecordingStream, t: f64, x: f64, y: f64) -> Result<(), RecordError> {
         let step = 2.0 * SURFACE_HALF / (SURFACE_N - 1) as f64;
         let (x0, y0) = (x - SURFACE_HALF, y - SURFACE_HALF);
         let grid = self
             .sea
             .elevation_grid((x0, step, SURFACE_N), (y0, step, SURFACE_N), t);
-        let mut vertices = Vec::with_capacity(SURFACE_N * SURFACE_N);
-        let mut colours = Vec::with_capacity(SURFACE_N * SURFACE_N);
-        for i in 0..SURFACE_N {
-            for j in 0..SURFACE_N {
-                let (n, e) = (x0 + i as f64 * step, y0 + j as f64 * step);
-                let eta = grid[i * SURFACE_N + j];
-                vertices.push([n as f32, e as f32, -eta as f32]);
+        let n = SURFACE_N;
+        let at = |i: usize, j: usize| grid[i.min(n - 1) * n + j.min(n - 1)];
+        let mut vertices = Vec::with_capacity(n * n);
+        let mut normals = Vec::with_capacity(n * n);
+        let mut colours = Vec::with_capacity(n * n);
+        for i in 0..n {
+            for j in 0..n {
+                let eta = at(i, j);
+                vertices.push([
+                    (x0 + i as f64 * step) as f32,
+                    (y0 + j as f64 * step) as f32,
+                    -eta as f32,
+                ]);
+                // The slopes by central (one-sided at the edges) differences; the normal of
+                // z = -eta pointing up (NED -z): (-eta_n, -eta_e, -1), normalised.
+                let slope = |lo: f64, hi: f64, span: usize| (hi - lo) / (span as f64 * step);
+                let (i0, i1, j0, j1) = (
+                    i.saturating_sub(1),
+                    (i + 1).min(n - 1),
+                    j.saturating_sub(1),
+                    (j + 1).min(n - 1),
+                );
+                let eta_n = slope(at(i0, j), at(i1, j), i1 - i0);
+                let eta_e = slope(at(i, j0), at(i, j1), j1 - j0);
+                let norm = (eta_n * eta_n + eta_e * eta_e + 1.0).sqrt();
+                normals.push([
+                    (-eta_n / norm) as f32,
+                    (-eta_e / norm) as f32,
+                    (-1.0 / norm) as f32,
+                ]);
                 let shade = ((eta + 2.0) / 4.0).clamp(0.0, 1.0);
                 let mix = |lo: f64, hi: f64| (lo + (hi - lo) * shade) as u8;
                 colours.push(rerun::Color::from_unmultiplied_rgba(
@@ -91,6 +114,7 @@ impl Surface {
             "world/sea",
             &rerun::Mesh3D::new(vertices)
                 .with_triangle_indices(self.triangles.iter().map(|&[a, b, c]| [a, b, c]))
+                .with_vertex_normals(normals)
                 .with_vertex_colors(colours),
         )
         .map_err(backend)
