@@ -38,6 +38,7 @@ pub mod crossflow;
 pub mod current;
 pub mod damping;
 mod error;
+pub mod exact;
 pub mod fidelity;
 pub mod hull;
 pub mod integrators;

@@ -389,3 +389,26 @@ fn the_allocation_reports_the_wrench_its_saturated_thrusters_cannot_give() {
         a.unmet
     );
 }
+
+/// A list of the wrong length in a vehicle file is refused, not cut short (a thruster
+/// `position` of four numbers), and two thrusters of one name are refused at the second.
+#[test]
+fn a_wrong_length_list_or_a_repeated_thruster_name_is_refused() {
+    use fathom_model::vehicles::file::BLUEROV2_HEAVY;
+    let text = BLUEROV2_HEAVY.replacen("position = [", "position = [0.5, ", 1);
+    let err = toml::from_str::<VehicleFile>(&text).expect_err("four numbers");
+    assert!(
+        err.to_string()
+            .contains("expected a list of 3 numbers, got 4"),
+        "{err}"
+    );
+    let mut spec = VehicleFile::default();
+    spec.thrusters[3].name = spec.thrusters[1].name.clone();
+    let err = FileVehicle::new(spec)
+        .expect_err("a repeated name")
+        .to_string();
+    assert!(
+        err.contains("thruster[3].name") && err.contains("thruster[1]"),
+        "{err}"
+    );
+}

@@ -35,17 +35,19 @@ pub struct ControllerSet {
 #[serde(deny_unknown_fields)]
 pub struct StationSpec {
     /// The NED position to hold (m).
+    #[serde(deserialize_with = "fathom_model::exact::array")]
     pub position: [f64; 3],
     /// The heading to hold (deg).
     #[serde(default)]
     pub heading_deg: f64,
     /// Proportional gains `[x y z phi theta psi]` (N/m, N m/rad), >= 0.
+    #[serde(deserialize_with = "fathom_model::exact::array")]
     pub kp: [f64; 6],
     /// Integral gains (N/(m s), N m/(rad s)), >= 0.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "fathom_model::exact::array")]
     pub ki: [f64; 6],
     /// Derivative gains on the body velocities `u v w p q r` (N s/m, N m s/rad), >= 0.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "fathom_model::exact::array")]
     pub kd: [f64; 6],
 }
 

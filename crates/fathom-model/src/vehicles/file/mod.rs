@@ -561,6 +561,15 @@ fn thrusters(spec: &VehicleFile) -> Result<(Vec<Thruster>, DMatrix<f64>), ModelE
     let mut built = Vec::with_capacity(n);
     for (i, t) in spec.thrusters.iter().enumerate() {
         let key = |field: &str| format!("thruster[{i}].{field}");
+        if let Some(j) = spec.thrusters[..i].iter().position(|o| o.name == t.name) {
+            return Err(file_err(
+                key("name"),
+                format!(
+                    "the name `{}` is thruster[{j}]'s too: names must differ",
+                    t.name
+                ),
+            ));
+        }
         let d = Vector3::from(t.direction);
         // (Every number is finite here: spec_numbers checked them first.)
         if d.norm() <= 1e-9 {

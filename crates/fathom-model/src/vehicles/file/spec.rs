@@ -58,10 +58,10 @@ pub struct RigidBodySpec {
     /// `[I_x, I_y, I_z]` about the CG, or the whole 3x3 dyadic row by row (kg m^2).
     pub inertia: Inertia,
     /// CG from the CO (m).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::exact::array")]
     pub cg: [f64; 3],
     /// CB from the CO (m).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::exact::array")]
     pub cb: [f64; 3],
     /// Buoyancy B (N); or give `volume`.
     pub buoyancy: Option<f64>,
@@ -178,10 +178,13 @@ pub struct ThrusterSpec {
     /// Name (recording columns).
     pub name: String,
     /// Position from the CO (m).
+    #[serde(deserialize_with = "crate::exact::array")]
     pub position: [f64; 3],
     /// Direction of positive thrust (normalised when built; not zero).
+    #[serde(deserialize_with = "crate::exact::array")]
     pub direction: [f64; 3],
     /// The command range `[min, max]` (the command's own unit).
+    #[serde(deserialize_with = "crate::exact::array")]
     pub limits: [f64; 2],
     /// First-order lag of the thruster's command (s); 0: none.
     #[serde(default)]
@@ -206,9 +209,11 @@ pub struct FinSpec {
     /// Name.
     pub name: String,
     /// Centre of pressure from the CO (m).
+    #[serde(deserialize_with = "crate::exact::array")]
     pub position: [f64; 3],
     /// Direction of the lift at a positive deflection and forward flow (normalised; not
     /// zero).
+    #[serde(deserialize_with = "crate::exact::array")]
     pub lift: [f64; 3],
     /// Planform area A (m^2).
     pub area: f64,
