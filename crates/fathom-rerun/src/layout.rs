@@ -21,6 +21,28 @@ pub(crate) const PLANE_SERIES: usize = 7;
 /// logged and styled by the first run only.
 pub(crate) const REFERENCE: usize = 3;
 
+/// The wave plots of a run (`plots/waves/<name>/<run>`): name, unit, and the value's index
+/// in a wave row `[x y elevation X Y Z K M N]`.
+pub(crate) const WAVE_SERIES: [(&str, &str, usize); 4] = [
+    ("elevation", "m", 2),
+    ("surge", "N", 3),
+    ("heave", "N", 5),
+    ("pitch", "N m", 7),
+];
+
+/// The station-keeping plots of a run (`plots/station/<name>/<run>`): name and unit.
+pub(crate) const STATION_SERIES: [(&str, &str); 2] = [("force", "N"), ("moment", "N m")];
+
+/// The entity path of quantity `q` of `run` in the tab `tab`: `plots/<tab>/<q>/<run>`.
+pub(crate) fn series_path(tab: &str, q: &str, run: &str) -> String {
+    format!("plots/{tab}/{q}/{run}")
+}
+
+/// The paler shade of a run's colour (a reference or an estimate beside the value).
+fn pale([r, g, b]: [u8; 3]) -> rerun::Color {
+    rerun::Color::from_rgb(r / 2 + 127, g / 2 + 127, b / 2 + 127)
+}
+
 /// Each run's colour in every view, by its index.
 pub(crate) fn colour(run: usize) -> [u8; 3] {
     const PALETTE: [[u8; 3]; 6] = [
@@ -103,19 +125,16 @@ fn allocation_styles(rec: &RecordingStream, info: &RunInfo, i: usize) -> Result<
     }
     let run = &info.runs[i];
     let [r, g, b] = colour(i);
-    let (solid, pale) = (
-        rerun::Color::from_rgb(r, g, b),
-        rerun::Color::from_rgb(r / 2 + 127, g / 2 + 127, b / 2 + 127),
-    );
-    for (q, unit) in crate::station::QUANTITIES {
+    let solid = rerun::Color::from_rgb(r, g, b);
+    for (q, unit) in STATION_SERIES {
         rec.log_static(
-            format!("plots/station/{q}/{run}"),
+            series_path("station", q, run),
             &rerun::SeriesLines::new()
                 .with_names([
                     format!("{q} commanded ({unit}) {run}"),
                     format!("{q} unmet ({unit}) {run}"),
                 ])
-                .with_colors([solid, pale]),
+                .with_colors([solid, pale(colour(i))]),
         )
         .map_err(backend)?;
     }
@@ -129,10 +148,9 @@ fn wave_styles(rec: &RecordingStream, info: &RunInfo, i: usize) -> Result<(), Re
     }
     let run = &info.runs[i];
     let [r, g, b] = colour(i);
-    let units = ["m", "N", "N", "N m"];
-    for ((q, _), unit) in crate::sea::QUANTITIES.iter().zip(units) {
+    for (q, unit, _) in WAVE_SERIES {
         rec.log_static(
-            format!("plots/waves/{q}/{run}"),
+            series_path("waves", q, run),
             &rerun::SeriesLines::new()
                 .with_names([format!("{q} ({unit}) {run}")])
                 .with_colors([rerun::Color::from_rgb(r, g, b)]),
@@ -212,13 +230,12 @@ fn plane_styles(
         vec![format!("sigma {run}")],
         vec![format!("e {run}"), format!("e_hat {run}")],
     ];
-    let solid = rerun::Color::from_rgb(r, g, b);
-    let pale = rerun::Color::from_rgb(r / 2 + 127, g / 2 + 127, b / 2 + 127);
+    let (solid, light) = (rerun::Color::from_rgb(r, g, b), pale([r, g, b]));
     let paths = plane_paths(plane, run, info);
     for (k, ((path, width), label)) in paths.into_iter().zip(labels).enumerate() {
         let colours = match (k, width) {
             (REFERENCE, _) => vec![rerun::Color::from_rgb(200, 200, 200)],
-            (_, 2) => vec![solid, pale],
+            (_, 2) => vec![solid, light],
             _ => vec![solid],
         };
         if k != REFERENCE || i == 0 {
@@ -263,7 +280,8 @@ fn sensor_styles(rec: &RecordingStream, info: &RunInfo, i: usize) -> Result<(), 
     Ok(())
 }
 
-/// A tab `name` with one time-series view per quantity `q` of `plots/<name>/<q>`, titled
+/// A tab `name` with one time-series view per quantity `q` of `plots/<name>/<q>` (the
+/// runs' [`series_path`]s below it), titled
 /// `<title> <q>`.
 fn quantity_grid(name: &str, title: &str, quantities: &[&str]) -> ContainerLike {
     let views: Vec<ContainerLike> = quantities
@@ -308,11 +326,11 @@ fn blueprint(rec: &RecordingStream, info: &RunInfo) -> Result<(), RecordError> {
         tabs.push(Grid::new(views).with_name("sensors").into());
     }
     if info.allocation {
-        let quantities = crate::station::QUANTITIES.map(|(q, _)| q);
+        let quantities = STATION_SERIES.map(|(q, _)| q);
         tabs.insert(0, quantity_grid("station", "station", &quantities));
     }
     if info.sea.is_some() {
-        let quantities = crate::sea::QUANTITIES.map(|(q, _)| q);
+        let quantities = WAVE_SERIES.map(|(q, _, _)| q);
         tabs.push(quantity_grid("waves", "wave", &quantities));
     }
     let plots: ContainerLike = Tabs::new(tabs).into();

@@ -533,14 +533,14 @@ mod tests {
         rows
     }
 
-    /// The samples of `scenes/demo.toml`'s first 3 s.
-    fn demo_samples() -> fathom_sim::MemoryRecorder {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/demo.toml");
-        let text = std::fs::read_to_string(path).expect("demo scene");
-        let mut scene = fathom_scene::SceneSource::new(path, text)
-            .parse()
+    /// The samples of a shipped scene's first `secs` seconds.
+    fn scene_samples(rel: &str, secs: f64) -> fathom_sim::MemoryRecorder {
+        let path = format!("{}/../../{rel}", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).expect("scene");
+        let mut scene = fathom_scene::SceneSource::new(&path, text)
+            .parse_with_files(|p| std::fs::read_to_string(p))
             .expect("scene");
-        scene.simulation.duration = 3.0;
+        scene.simulation.duration = secs;
         let sc = fathom_sim::Plan::resolve(&scene).expect("plan");
         let mut mem = fathom_sim::MemoryRecorder::default();
         let stop = std::sync::atomic::AtomicBool::new(false);
@@ -548,13 +548,14 @@ mod tests {
         mem
     }
 
-    #[test]
-    fn the_statics_are_sent_before_any_series() {
-        // So that Rerun encodes them while the run goes on, not in the tail the run waits
-        // for (docs/PERFORMANCE.md, "Recording overhead"). The trajectories are static but
-        // drawn at the end.
+    /// The samples of `scenes/demo.toml`'s first 3 s.
+    fn demo_samples() -> fathom_sim::MemoryRecorder {
+        scene_samples("scenes/demo.toml", 3.0)
+    }
+
+    /// The recording of `mem`'s samples, finished, as bytes.
+    fn recorded(mem: &fathom_sim::MemoryRecorder) -> Vec<u8> {
         use fathom_sim::Recorder;
-        let mem = demo_samples();
         let (mut rec, storage) = super::RerunRecorder::memory().expect("sink");
         rec.begin(mem.info.as_ref().expect("info")).expect("begin");
         for (r, s) in &mem.samples {
@@ -562,7 +563,15 @@ mod tests {
         }
         rec.finish().expect("finish");
         drop(rec);
-        let bytes = storage.drain_as_bytes().expect("bytes");
+        storage.drain_as_bytes().expect("bytes")
+    }
+
+    #[test]
+    fn the_statics_are_sent_before_any_series() {
+        // So that Rerun encodes them while the run goes on, not in the tail the run waits
+        // for (docs/PERFORMANCE.md, "Recording overhead"). The trajectories are static but
+        // drawn at the end.
+        let bytes = recorded(&demo_samples());
         // The blueprint is its own store, sent at once.
         let order: Vec<(String, bool)> = chunks(&bytes)
             .into_iter()
@@ -588,26 +597,10 @@ mod tests {
         );
     }
 
-    /// The samples of a shipped scene's first `secs` seconds.
-    fn scene_samples(rel: &str, secs: f64) -> fathom_sim::MemoryRecorder {
-        let path = format!("{}/../../{rel}", env!("CARGO_MANIFEST_DIR"));
-        let text = std::fs::read_to_string(&path).expect("scene");
-        let mut scene = fathom_scene::SceneSource::new(&path, text)
-            .parse_with_files(|p| std::fs::read_to_string(p))
-            .expect("scene");
-        scene.simulation.duration = secs;
-        let sc = fathom_sim::Plan::resolve(&scene).expect("plan");
-        let mut mem = fathom_sim::MemoryRecorder::default();
-        let stop = std::sync::atomic::AtomicBool::new(false);
-        fathom_sim::run(&sc, &mut [&mut mem], &stop, &mut |_, _| {}).expect("run");
-        mem
-    }
-
     /// Every stream's last rows reach the file, the waves' and the allocation's too: a run
     /// shorter than one batch has all its rows in the tail that `finish` hands over.
     #[test]
     fn the_wave_and_allocation_series_keep_their_last_rows() {
-        use fathom_sim::Recorder;
         for (scene, entity, secs) in [
             (
                 "scenes/missions/remus100_waves_depth.toml",
@@ -620,15 +613,7 @@ mod tests {
                 5.0,
             ),
         ] {
-            let mem = scene_samples(scene, secs);
-            let (mut rec, storage) = super::RerunRecorder::memory().expect("sink");
-            rec.begin(mem.info.as_ref().expect("info")).expect("begin");
-            for (r, s) in &mem.samples {
-                rec.record(r, s).expect("record");
-            }
-            rec.finish().expect("finish");
-            drop(rec);
-            let rows = rows_by_entity(&storage.drain_as_bytes().expect("bytes"));
+            let rows = rows_by_entity(&recorded(&scene_samples(scene, secs)));
             let n = rows.get(entity).copied().unwrap_or(0);
             assert!(n >= 2, "{scene}: {entity} has {n} rows: {rows:?}");
             if entity.contains("waves") {

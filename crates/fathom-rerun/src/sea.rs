@@ -9,11 +9,8 @@ use fathom_sim::RecordError;
 use rerun::RecordingStream;
 
 use crate::backend;
+use crate::layout::{WAVE_SERIES, series_path};
 use crate::worker::{Series, Stream};
-
-/// The plotted quantities of a row `[x y elevation X Y Z K M N]`: name and index.
-pub(crate) const QUANTITIES: [(&str, usize); 4] =
-    [("elevation", 2), ("surge", 3), ("heave", 5), ("pitch", 7)];
 
 /// The surface is drawn this often (s of simulated time).
 const SURFACE_PERIOD: f64 = 1.0;
@@ -47,9 +44,9 @@ impl WaveStream {
             })
             .collect();
         Self {
-            series: QUANTITIES
+            series: WAVE_SERIES
                 .iter()
-                .map(|(q, _)| Series::new(format!("plots/waves/{q}/{run}"), 1, true))
+                .map(|(q, _, _)| Series::new(series_path("waves", q, run), 1, true))
                 .collect(),
             surface: sea.map(|sea| Surface {
                 sea,
@@ -113,7 +110,7 @@ impl Surface {
         rec.log(
             "world/sea",
             &rerun::Mesh3D::new(vertices)
-                .with_triangle_indices(self.triangles.iter().map(|&[a, b, c]| [a, b, c]))
+                .with_triangle_indices(self.triangles.iter().copied())
                 .with_vertex_normals(normals)
                 .with_vertex_colors(colours),
         )
@@ -127,7 +124,7 @@ impl Stream for WaveStream {
     }
 
     fn row(&mut self, rec: &RecordingStream, t: f64, r: &[f64]) -> Result<(), RecordError> {
-        for (s, (_, k)) in self.series.iter_mut().zip(QUANTITIES) {
+        for (s, (_, _, k)) in self.series.iter_mut().zip(WAVE_SERIES) {
             s.add(t, &r[k..=k]);
             s.send_full(rec)?;
         }

@@ -5,10 +5,8 @@
 use fathom_sim::RecordError;
 use rerun::RecordingStream;
 
+use crate::layout::{STATION_SERIES, series_path};
 use crate::worker::{Series, Stream};
-
-/// The quantities: name, unit.
-pub(crate) const QUANTITIES: [(&str, &str); 2] = [("force", "N"), ("moment", "N m")];
 
 /// A run's allocation plots, from rows `[tau (6), unmet (6)]`.
 pub(crate) struct AllocationStream {
@@ -18,9 +16,9 @@ pub(crate) struct AllocationStream {
 impl AllocationStream {
     pub(crate) fn new(run: &str) -> Self {
         Self {
-            series: QUANTITIES
+            series: STATION_SERIES
                 .iter()
-                .map(|(q, _)| Series::new(format!("plots/station/{q}/{run}"), 2, true))
+                .map(|(q, _)| Series::new(series_path("station", q, run), 2, true))
                 .collect(),
         }
     }
