@@ -39,14 +39,9 @@ pub struct VehicleSample {
     pub current: [f64; 3],
 }
 
-/// The sea at the vehicle: what the scene's waves do over the step from a sample.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct WaveSample {
-    /// The elevation above the vehicle's centre (m, up positive).
-    pub elevation: f64,
-    /// The first-order wave loads `[X Y Z K M N]` (N, N m; body axes).
-    pub wrench: [f64; 6],
-}
+/// The sea at the vehicle: the elevation above it and the wave loads, over the step from a
+/// sample.
+pub use fathom_model::waves::SpheroidSea as WaveSample;
 
 /// Station keeping's allocation at the last control instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -247,7 +247,7 @@ mod directional;
 pub use directional::{DirectionalSea, SeaSpectrum, directional};
 
 mod sea;
-pub use sea::{Sea, WaveLoadModel};
+pub use sea::{Sea, SpheroidSea, WaveLoadModel};
 
 mod spheroid;
 pub use spheroid::{RaoLoads, RaoTable, Spheroid, interp1};

@@ -16,13 +16,39 @@ pub enum WaveLoadModel {
     FroudeKrylov,
 }
 
-/// A sea surface: components `(amplitude, w, k, direction, phase)` travelling towards
-/// `main_direction + mu` (rad from north).
+/// A sea surface: its components.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sea {
-    components: Vec<[f64; 5]>,
-    /// Each component's `[cos b, sin b]`.
-    directions: Vec<[f64; 2]>,
+    components: Vec<Component>,
+}
+
+/// One linear wave: amplitude `a` (m), frequency `w` (rad/s), wave number `k = w^2 / g`
+/// (1/m), phase (rad), and the cosine and sine of the direction `b` it travels towards
+/// (`main_direction + mu`, rad from north).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Component {
+    a: f64,
+    w: f64,
+    k: f64,
+    phase: f64,
+    cos_b: f64,
+    sin_b: f64,
+}
+
+impl Component {
+    /// Its phase at north `x`, east `y` and time `t`: `w t - k (x cos b + y sin b) + phase`.
+    fn theta(&self, x: f64, y: f64, t: f64) -> f64 {
+        self.w * t - self.k * (x * self.cos_b + y * self.sin_b) + self.phase
+    }
+}
+
+/// What a sea does at a submerged spheroid's centre.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpheroidSea {
+    /// The first-order wave loads `[X Y Z K M N]` (N, N m; body axes).
+    pub wrench: [f64; 6],
+    /// The elevation above the centre (m, up positive), [`Sea::elevation`] there.
+    pub elevation: f64,
 }
 
 impl Sea {
@@ -37,18 +63,18 @@ impl Sea {
         let mut components = Vec::new();
         for (i, &w) in sea.omega.iter().enumerate() {
             for (j, &mu) in sea.mu.iter().enumerate() {
-                let phase = 2.0 * std::f64::consts::PI * uniform();
-                components.push([sea.amp[i][j], w, w * w / G, main_direction + mu, phase]);
+                let b = main_direction + mu;
+                components.push(Component {
+                    a: sea.amp[i][j],
+                    w,
+                    k: w * w / G,
+                    phase: 2.0 * std::f64::consts::PI * uniform(),
+                    cos_b: b.cos(),
+                    sin_b: b.sin(),
+                });
             }
         }
-        let directions = components
-            .iter()
-            .map(|c| [c[3].cos(), c[3].sin()])
-            .collect();
-        Self {
-            components,
-            directions,
-        }
+        Self { components }
     }
 
     /// The elevation (m, up positive) at north `x`, east `y` (m) and time `t` (s):
@@ -56,15 +82,12 @@ impl Sea {
     pub fn elevation(&self, x: f64, y: f64, t: f64) -> f64 {
         self.components
             .iter()
-            .zip(&self.directions)
-            .map(|(&[a, w, k, _, phase], &[cb, sb])| {
-                a * (w * t - k * (x * cb + y * sb) + phase).cos()
-            })
+            .map(|c| c.a * c.theta(x, y, t).cos())
             .sum()
     }
 
-    /// The first-order wave loads `[X Y Z K M N]` (N, N m; body axes, the heading only)
-    /// on `spheroid` with its centre at north `x`, east `y`, depth `z` (m) and heading
+    /// The first-order wave loads `[X Y Z K M N]` (N, N m; body axes, the heading only),
+    /// and the elevation above the centre from the same phases, on `spheroid` with its centre at north `x`, east `y`, depth `z` (m) and heading
     /// `psi` (rad), at time `t` (s), summed over the components, each at its phase at the
     /// centre `theta = w t - k (x cos b + y sin b) + phase` (the elevation's; the travel of
     /// the vehicle gives the encounter frequency) and its direction relative to the
@@ -84,32 +107,39 @@ impl Sea {
         [x, y, z]: [f64; 3],
         psi: f64,
         t: f64,
-    ) -> [f64; 6] {
+    ) -> SpheroidSea {
         let depth = z.max(0.0);
         let (cos_psi, sin_psi) = (psi.cos(), psi.sin());
         let mut tau = [0.0; 6];
-        for (&[a, w, k, _, phase], &[cb, sb]) in self.components.iter().zip(&self.directions) {
+        let mut elevation = 0.0;
+        for comp in &self.components {
+            let (a, k, cb, sb) = (comp.a, comp.k, comp.cos_b, comp.sin_b);
             // cos and sin of the direction relative to the heading, b - psi.
             let (c, s) = (cb * cos_psi + sb * sin_psi, sb * cos_psi - cb * sin_psi);
-            let theta = w * t - k * (x * cb + y * sb) + phase;
+            let theta = comp.theta(x, y, t);
+            let cos_t = theta.cos();
+            elevation += a * cos_t;
             match model {
                 WaveLoadModel::Mss => {
                     let f = spheroid.loads(k, c, s, depth);
-                    let wave = a * theta.cos();
+                    let wave = a * cos_t;
                     for (acc, f) in tau.iter_mut().zip(f) {
                         *acc += f.abs() * wave;
                     }
                 }
                 WaveLoadModel::FroudeKrylov => {
                     let (cos_part, sin_part) = spheroid.incident_loads(k, c, s, depth);
-                    let (sin_t, cos_t) = theta.sin_cos();
+                    let sin_t = theta.sin();
                     for ((acc, p), q) in tau.iter_mut().zip(cos_part).zip(sin_part) {
                         *acc += a * (p * cos_t + q * sin_t);
                     }
                 }
             }
         }
-        tau
+        SpheroidSea {
+            wrench: tau,
+            elevation,
+        }
     }
 
     /// The elevation (m, up positive) at time `t` on the grid of north `x0 + i dx` and east
@@ -127,7 +157,15 @@ impl Sea {
         let mut out = vec![0.0; nx * ny];
         let mut rows = vec![(0.0, 0.0); nx];
         let mut cols = vec![(0.0, 0.0); ny];
-        for (&[a, w, k, _, phase], &[cb, sb]) in self.components.iter().zip(&self.directions) {
+        for &Component {
+            a,
+            w,
+            k,
+            phase,
+            cos_b: cb,
+            sin_b: sb,
+        } in &self.components
+        {
             let (st, ct) = (w * t + phase).sin_cos();
             for (i, r) in rows.iter_mut().enumerate() {
                 let (s, c) = (-k * (x0 + i as f64 * dx) * cb).sin_cos();

@@ -311,9 +311,13 @@ fn a_scenes_spheroid_loads_are_mss_tables_without_the_interpolation() {
     let (mut deep, mut shallow) = ([0.0f64; 6], [0.0f64; 6]);
     for k in 0..400 {
         let t = 0.5 * f64::from(k);
-        let ours = sea.spheroid_loads(&spheroid, WaveLoadModel::Mss, [0.0, 0.0, 3.0], psi, t);
+        let at = sea.spheroid_loads(&spheroid, WaveLoadModel::Mss, [0.0, 0.0, 3.0], psi, t);
+        let ours = at.wrench;
+        assert_eq!(at.elevation.to_bits(), sea.elevation(0.0, 0.0, t).to_bits());
         let (theirs, _) = mss.at(t, 0.0, psi, main);
-        let lower = sea.spheroid_loads(&spheroid, WaveLoadModel::Mss, [0.0, 0.0, 5.0], psi, t);
+        let lower = sea
+            .spheroid_loads(&spheroid, WaveLoadModel::Mss, [0.0, 0.0, 5.0], psi, t)
+            .wrench;
         for d in 0..5 {
             worst[d] = worst[d].max((ours[d] - theirs[d]).abs());
             largest[d] = largest[d].max(theirs[d].abs());

@@ -20,11 +20,9 @@ pub(crate) struct WaveLoads {
     sea: Arc<Sea>,
     spheroid: Spheroid,
     model: WaveLoadModel,
-    /// The body wrench over the step (N, N m) and `M^-1` of it.
-    wrench: [f64; 6],
+    /// The loads and the elevation over the step, and `M^-1` of the loads.
+    at: WaveSample,
     accel: Vector6<f64>,
-    /// The elevation above the vehicle (m, up positive).
-    elevation: f64,
     /// Steps between evaluations, and steps until the next.
     every: u64,
     due: u64,
@@ -37,9 +35,11 @@ impl WaveLoads {
             sea: plan.sea.clone(),
             spheroid: plan.spheroid,
             model: plan.loads,
-            wrench: [0.0; 6],
+            at: WaveSample {
+                wrench: [0.0; 6],
+                elevation: 0.0,
+            },
             accel: Vector6::zeros(),
-            elevation: 0.0,
             every: ((PERIOD / h).floor() as u64).max(1),
             due: 0,
         }
@@ -53,11 +53,10 @@ impl WaveLoads {
         }
         self.due = self.every - 1;
         let (position, psi) = ([x[6], x[7], x[8]], x[11]);
-        self.wrench = self
+        self.at = self
             .sea
             .spheroid_loads(&self.spheroid, self.model, position, psi, t);
-        self.accel = m_inv * Vector6::from(self.wrench);
-        self.elevation = self.sea.elevation(x[6], x[7], t);
+        self.accel = m_inv * Vector6::from(self.at.wrench);
     }
 
     /// `nu_dot` from the loads (m/s^2, rad/s^2).
@@ -65,10 +64,8 @@ impl WaveLoads {
         self.accel
     }
 
+    /// The sea at the vehicle over the step.
     pub fn sample(&self) -> WaveSample {
-        WaveSample {
-            elevation: self.elevation,
-            wrench: self.wrench,
-        }
+        self.at
     }
 }
