@@ -234,10 +234,7 @@ fn wave_directional(t: &Table) -> Result<Outputs, Failure> {
         .iter()
         .map(|n| ((*n).to_owned(), Vec::new()))
         .collect();
-    for rows in t
-        .rows
-        .chunk_by(|a, b| a[case].to_bits() == b[case].to_bits())
-    {
+    for rows in cases(&t.rows, case) {
         let r0 = &rows[0];
         let spectrum = match r0[c("spectrum")?] as u8 {
             1 => SeaSpectrum::ModifiedPm,

@@ -5,11 +5,16 @@ use fathom_scene::{CurrentSpec, CurrentVariation};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
+/// A uniform draw in the open interval (0, 1) from 53 bits of the stream (as MSS's `rand`
+/// draws (0, 1); never 0, whose logarithm Box-Muller would take).
+pub(crate) fn unit_open(rng: &mut ChaCha8Rng) -> f64 {
+    ((rng.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+}
+
 /// A standard normal draw by the Box-Muller transform from two 53-bit uniforms
 /// (deterministic for a given stream).
 pub(crate) fn standard_normal(rng: &mut ChaCha8Rng) -> f64 {
-    let unit = |r: &mut ChaCha8Rng| ((r.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64;
-    let (u1, u2) = (unit(rng), unit(rng));
+    let (u1, u2) = (unit_open(rng), unit_open(rng));
     (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
 }
 

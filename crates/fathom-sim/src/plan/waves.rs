@@ -7,7 +7,7 @@ use fathom_model::hull::Hull;
 use fathom_model::waves::{Sea, SeaSpectrum, SpectrumError, Spheroid, WaveLoadModel, directional};
 use fathom_scene::{Scene, WaveLoadsSpec, WaveSpectrumSpec, WavesSpec};
 use rand_chacha::ChaCha8Rng;
-use rand_chacha::rand_core::{RngCore, SeedableRng};
+use rand_chacha::rand_core::SeedableRng;
 
 use super::{scene_err, unsupported};
 use crate::SimError;
@@ -70,8 +70,7 @@ pub(crate) fn waves_of(scene: &Scene, hull: &Hull) -> Result<Option<WavesPlan>, 
         .map_err(|e| scene_err("vehicle", e.to_string()))?;
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     rng.set_stream(SEA_STREAM);
-    // Uniform in (0, 1) from 53 bits, as MSS's rand draws (0, 1).
-    let mut uniform = || ((rng.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64;
+    let mut uniform = || crate::environment::unit_open(&mut rng);
     let spectrum = match spec.spectrum {
         WaveSpectrumSpec::ModifiedPm => SeaSpectrum::ModifiedPm,
         WaveSpectrumSpec::Jonswap { gamma } => SeaSpectrum::Jonswap { gamma },
