@@ -27,8 +27,8 @@ use fathom_scene::{CurrentSpec, InitialState, Plane, Scene, SimulationSpec};
 pub use controllers::PlaneDesign;
 pub use models::plant_of;
 pub use parts::{
-    Initial, MssLaw, PathLaw, PlanePlan, ReferenceSource, Schedule, SetPlan, Station, Stepper,
-    TimeReference, WorldPlan,
+    Initial, MssLaw, PathLaw, PlanePlan, ReferenceFilter, ReferenceSource, Schedule, SetPlan,
+    Station, Stepper, TimeReference, WorldPlan,
 };
 pub use perturb::perturb_plant;
 pub use vehicle::vehicle_of;

@@ -219,18 +219,55 @@ pub struct PlanePlan {
     pub limits: InputLimits,
     /// Where the raw reference comes from.
     pub reference: ReferenceSource,
-    /// The prefilter's bandwidth (rad/s).
-    pub omega: f64,
-    /// MSS's LOS observer of this gain `K_f` (1/s) in place of the prefilter.
-    pub observer_k_f: Option<f64>,
-    /// MSS's reference model in place of the prefilter.
-    pub ref_model: Option<fathom_scene::RefModelSpec>,
+    /// What turns the raw reference into the controller's `x_d`.
+    pub filter: ReferenceFilter,
     /// Each change of the reference starts a metrics segment (piecewise constant).
     pub stepwise: bool,
     /// The prefilter starts at the reference's value at t = 0 (else at the vehicle's).
     pub start_at_reference: bool,
     /// Steering: the prefilter feeds the induced sway `v_d` forward.
     pub sway: bool,
+}
+
+/// What shapes a plane's raw reference into `x_d` (the scene allows one per reference).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ReferenceFilter {
+    /// fathom's fourth-order prefilter of this bandwidth (rad/s).
+    Prefilter {
+        /// Bandwidth (rad/s).
+        omega: f64,
+    },
+    /// MSS's LOS observer of gain `K_f` (1/s), on a waypoint path's heading.
+    LosObserver {
+        /// `K_f` (1/s).
+        k_f: f64,
+    },
+    /// MSS's reference model, on a step reference.
+    RefModel(fathom_scene::RefModelSpec),
+}
+
+impl ReferenceFilter {
+    /// The filter `reference` asks for in `plane`: its reference model or LOS observer,
+    /// else the prefilter at its bandwidth or the plane's default.
+    fn of(reference: Option<&Reference>, plane: Plane) -> Self {
+        if let Some(Reference::Waypoints(r)) = reference
+            && let Some(k_f) = r.observer_k_f
+        {
+            return Self::LosObserver { k_f };
+        }
+        if let Some(m) = reference.and_then(Reference::ref_model) {
+            return Self::RefModel(m);
+        }
+        let default_omega = match plane {
+            Plane::Steering => OMEGA_STEERING,
+            Plane::Diving => OMEGA_DIVING,
+        };
+        Self::Prefilter {
+            omega: reference
+                .and_then(Reference::prefilter_omega)
+                .unwrap_or(default_omega),
+        }
+    }
 }
 
 /// One controller set as planned.
@@ -328,10 +365,6 @@ pub(super) fn set_plan(
             continue;
         };
         let reference = scene.reference.plane(plane);
-        let default_omega = match plane {
-            Plane::Steering => OMEGA_STEERING,
-            Plane::Diving => OMEGA_DIVING,
-        };
         let prefilter = scene.reference.prefilter;
         planes[plane] = Some(PlanePlan {
             design,
@@ -348,14 +381,7 @@ pub(super) fn set_plan(
                 hull_length,
                 period,
             )?,
-            omega: reference
-                .and_then(Reference::prefilter_omega)
-                .unwrap_or(default_omega),
-            observer_k_f: match reference {
-                Some(Reference::Waypoints(r)) => r.observer_k_f,
-                _ => None,
-            },
-            ref_model: reference.and_then(Reference::ref_model),
+            filter: ReferenceFilter::of(reference, plane),
             stepwise: reference.is_none_or(Reference::is_stepwise),
             start_at_reference: prefilter.start == PrefilterStart::Reference,
             sway: prefilter.sway,

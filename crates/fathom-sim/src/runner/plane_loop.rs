@@ -11,7 +11,9 @@ use nalgebra::{RowVector3, Vector3};
 use crate::SimError;
 use crate::guidance::{Los, altitude_depth, wrap};
 use crate::metrics::{CrossTrackAccumulator, PlaneAccumulator};
-use crate::plan::{MssLaw, PathLaw, Plan, PlanePlan, ReferenceSource, TimeReference};
+use crate::plan::{
+    MssLaw, PathLaw, Plan, PlanePlan, ReferenceFilter, ReferenceSource, TimeReference,
+};
 use crate::recorder::{PlaneSample, VehicleSample};
 use crate::world::World;
 
@@ -104,16 +106,16 @@ impl Prefilter {
                 state: (x, v, a),
                 set_point,
                 diving_u0,
-            } => {
-                let jerk = model.jerk((*x, *v, *a), *set_point);
-                match diving_u0 {
-                    None => (Vector3::new(0.0, *v, *x), Vector3::new(0.0, *a, *v)),
-                    Some(u0) => (
+            } => match diving_u0 {
+                None => (Vector3::new(0.0, *v, *x), Vector3::new(0.0, *a, *v)),
+                Some(u0) => {
+                    let jerk = model.jerk((*x, *v, *a), *set_point);
+                    (
                         Vector3::new(-a / u0, -v / u0, *x),
                         Vector3::new(-jerk / u0, -a / u0, *v),
-                    ),
+                    )
                 }
-            }
+            },
         }
     }
     fn step(&mut self, r: f64, dt: f64) {
@@ -192,9 +194,8 @@ impl PlaneLoop {
             (true, Guidance::Time(Some(r))) => r.at(0.0),
             _ => x0[2],
         };
-        let omega = planned.omega;
-        let prefilter = match (plane, planned.observer_k_f, planned.ref_model) {
-            (_, _, Some(m)) => Prefilter::RefModel {
+        let prefilter = match (planned.filter, plane) {
+            (ReferenceFilter::RefModel(m), _) => Prefilter::RefModel {
                 model: fathom_control::guidance::RefModel {
                     v_max: m.v_max,
                     zeta: m.zeta,
@@ -206,16 +207,17 @@ impl PlaneLoop {
                 set_point: y0,
                 diving_u0: (plane == Plane::Diving).then_some(plan.speed),
             },
-            (Plane::Steering, Some(k_f), None) => Prefilter::Observer {
+            // (The scene gives an observer only on a waypoint path, a steering reference.)
+            (ReferenceFilter::LosObserver { k_f }, _) => Prefilter::Observer {
                 k_f,
                 psi_d: y0,
                 r_d: 0.0,
                 command: y0,
             },
-            (Plane::Steering, None, None) => Prefilter::Steering(
+            (ReferenceFilter::Prefilter { omega }, Plane::Steering) => Prefilter::Steering(
                 SteeringPrefilter::new(omega, y0, plan.nominal[plane]).with_sway(planned.sway),
             ),
-            (Plane::Diving, _, None) => {
+            (ReferenceFilter::Prefilter { omega }, Plane::Diving) => {
                 Prefilter::Diving(DivingPrefilter::new(omega, y0, plan.speed))
             }
         };
